@@ -1,0 +1,15 @@
+# libcommon: one static library; each folder is one namespace (docs/ARCHITECTURE.md).
+set(RIBKIT_LAYERS base app math rib state image geom shading reyes)
+set(sources)
+foreach(layer IN LISTS RIBKIT_LAYERS)
+  file(GLOB_RECURSE layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
+  list(APPEND sources ${layer_sources})
+endforeach()
+
+add_library(common STATIC ${sources})
+target_include_directories(common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(common PRIVATE ${RIBKIT_WARNINGS})
+target_link_libraries(common PUBLIC ZLIB::ZLIB PkgConfig::OIIO Imath::Imath Threads::Threads)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(common PUBLIC CLI11::CLI11)
+endif()

@@ -1,0 +1,202 @@
+#include "image/image.h"
+
+#include <unistd.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <atomic>
+#include <cassert>
+#include <filesystem>
+#include <memory>
+#include <system_error>
+
+namespace image {
+namespace {
+
+namespace fs = std::filesystem;
+
+// OIIO keeps a per-thread global error for failures that happen before an ImageInput/Output
+// exists; both kinds of message are fetched (and cleared) so that stale text never leaks into
+// a later error.
+std::string oiio_error(const std::string& object_error) {
+  std::string global = OIIO::geterror();
+  if (object_error.empty()) return global.empty() ? "unknown OpenImageIO error" : global;
+  if (global.empty()) return object_error;
+  return object_error + "; " + global;
+}
+
+[[noreturn]] void fail(const std::string& path, const std::string& what,
+                       const std::string& detail) {
+  throw ImageError("image: " + path + ": " + what + ": " + detail);
+}
+
+OIIO::TypeDesc oiio_type(PixelType t) {
+  switch (t) {
+    case PixelType::uint8:
+      return OIIO::TypeDesc::UINT8;
+    case PixelType::uint16:
+      return OIIO::TypeDesc::UINT16;
+    case PixelType::half:
+      return OIIO::TypeDesc::HALF;
+    case PixelType::float32:
+      return OIIO::TypeDesc::FLOAT;
+  }
+  return OIIO::TypeDesc::FLOAT;
+}
+
+// "dir/out.png" -> "dir/out.tmp<pid>-<n>.png": same directory so that rename() stays on one
+// file system and is atomic, same extension so that OIIO would pick the same format from it.
+// The counter keeps concurrent writes of one process apart, the pid those of several processes.
+std::string temp_name(const std::string& path) {
+  static std::atomic<unsigned> counter{0};
+  fs::path p(path);
+  std::string name = p.stem().string() + ".tmp" + std::to_string(::getpid()) + "-" +
+                     std::to_string(counter.fetch_add(1)) + p.extension().string();
+  return (p.parent_path() / name).string();
+}
+
+void remove_quietly(const std::string& path) {
+  std::error_code ec;
+  fs::remove(path, ec);
+}
+
+}  // namespace
+
+Image::Image(int w, int h, int c) : width(w), height(h), channels(c) {
+  if (w < 0 || h < 0 || c < 0) {
+    throw ImageError("image: negative dimensions " + std::to_string(w) + "x" + std::to_string(h) +
+                     "x" + std::to_string(c));
+  }
+  channel_names = default_channel_names(c);
+  pixels.assign(pixel_count() * static_cast<size_t>(c), 0.0f);
+}
+
+float& Image::at(int x, int y, int c) {
+  assert(x >= 0 && x < width && y >= 0 && y < height && c >= 0 && c < channels);
+  return pixels[index(x, y, c)];
+}
+
+float Image::at(int x, int y, int c) const {
+  assert(x >= 0 && x < width && y >= 0 && y < height && c >= 0 && c < channels);
+  return pixels[index(x, y, c)];
+}
+
+bool Image::valid() const {
+  if (width < 0 || height < 0 || channels < 0) return false;
+  if (pixels.size() != pixel_count() * static_cast<size_t>(channels)) return false;
+  return channel_names.empty() || channel_names.size() == static_cast<size_t>(channels);
+}
+
+std::string Image::channel_name(int c) const {
+  if (c >= 0 && static_cast<size_t>(c) < channel_names.size()) return channel_names[c];
+  if (c >= 0 && c < channels) return default_channel_names(channels)[c];
+  return "channel" + std::to_string(c);
+}
+
+std::vector<std::string> default_channel_names(int channels) {
+  std::vector<std::string> names;
+  if (channels <= 0) return names;
+  if (channels == 1) return {"Y"};
+  if (channels == 2) return {"Y", "A"};
+  static const char* const rgba[] = {"R", "G", "B", "A"};
+  for (int c = 0; c < channels; ++c) {
+    names.push_back(c < 4 ? rgba[c] : "channel" + std::to_string(c));
+  }
+  return names;
+}
+
+std::string_view pixel_type_name(PixelType t) {
+  switch (t) {
+    case PixelType::uint8:
+      return "uint8";
+    case PixelType::uint16:
+      return "uint16";
+    case PixelType::half:
+      return "half";
+    case PixelType::float32:
+      return "float";
+  }
+  return "?";
+}
+
+Image read(const std::string& path) {
+  OIIO::geterror();  // drop stale text left by earlier calls on this thread
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) fail(path, "cannot open", oiio_error(""));
+
+  const OIIO::ImageSpec& spec = in->spec();
+  if (spec.deep) fail(path, "cannot read", "deep images are not supported");
+  if (spec.depth > 1) fail(path, "cannot read", "volume images are not supported");
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
+    fail(path, "cannot read", "image has no pixels");
+  }
+
+  Image img;
+  img.width = spec.width;
+  img.height = spec.height;
+  img.channels = spec.nchannels;
+  img.channel_names = default_channel_names(spec.nchannels);
+  for (int c = 0; c < spec.nchannels && static_cast<size_t>(c) < spec.channelnames.size(); ++c) {
+    if (!spec.channelnames[c].empty()) img.channel_names[c] = spec.channelnames[c];
+  }
+  img.pixels.resize(img.pixel_count() * static_cast<size_t>(img.channels));
+  // OIIO's scanline order is top row first, matching Image.
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, img.pixels.data())) {
+    fail(path, "cannot read", oiio_error(in->geterror()));
+  }
+  if (!in->close()) fail(path, "cannot read", oiio_error(in->geterror()));
+  return img;
+}
+
+void write(const std::string& path, const Image& img, const WriteOptions& options) {
+  if (!img.valid()) {
+    fail(path, "cannot write",
+         "inconsistent image (" + std::to_string(img.width) + "x" + std::to_string(img.height) +
+             "x" + std::to_string(img.channels) + ", " + std::to_string(img.pixels.size()) +
+             " values, " + std::to_string(img.channel_names.size()) + " channel names)");
+  }
+  if (img.empty()) fail(path, "cannot write", "image is empty");
+
+  OIIO::geterror();
+  // The plugin is chosen from the final name; the temporary name keeps the extension anyway so
+  // that a left-over file (after a crash) is still recognisable.
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out) fail(path, "cannot write", oiio_error(""));
+
+  OIIO::ImageSpec spec(img.width, img.height, img.channels, oiio_type(options.type));
+  std::vector<std::string> names =
+      img.channel_names.empty() ? default_channel_names(img.channels) : img.channel_names;
+  spec.channelnames = names;
+  spec.alpha_channel = -1;
+  for (int c = 0; c < img.channels; ++c) {
+    if (names[c] == "A" || names[c] == "a" || names[c] == "alpha") spec.alpha_channel = c;
+  }
+  if (!options.compression.empty()) spec.attribute("compression", options.compression);
+
+  const std::string temp = temp_name(path);
+  if (!out->open(temp, spec)) {
+    std::string err = oiio_error(out->geterror());
+    out.reset();
+    remove_quietly(temp);
+    fail(path, "cannot write", err);
+  }
+  bool ok = out->write_image(OIIO::TypeDesc::FLOAT, img.pixels.data());
+  // close() flushes the file; its failure (disk full) also means an incomplete image.
+  ok = out->close() && ok;
+  if (!ok) {
+    std::string err = oiio_error(out->geterror());
+    out.reset();
+    remove_quietly(temp);
+    fail(path, "cannot write", err);
+  }
+  out.reset();
+
+  std::error_code ec;
+  fs::rename(temp, path, ec);
+  if (ec) {
+    remove_quietly(temp);
+    fail(path, "cannot rename into place", ec.message());
+  }
+}
+
+}  // namespace image

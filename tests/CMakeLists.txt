@@ -1,0 +1,16 @@
+include(GoogleTest)
+file(GLOB areas LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/unit ${CMAKE_CURRENT_SOURCE_DIR}/unit/*)
+foreach(area IN LISTS areas)
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/unit/${area})
+    add_unit_tests(${area})
+  endif()
+endforeach()
+
+# Layering: a folder of libcommon includes only folders to its left.
+add_test(NAME layering COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-layering ${CMAKE_SOURCE_DIR}/libcommon)
+
+file(GLOB tool_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.sh)
+foreach(script IN LISTS tool_tests)
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME tools.${name} COMMAND bash ${script} ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR})
+endforeach()
