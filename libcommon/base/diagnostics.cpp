@@ -8,7 +8,7 @@ std::string SourceLoc::to_string() const {
     out += ':' + std::to_string(line);
     if (column > 0) out += ':' + std::to_string(column);
     if (binary) out += " (byte " + std::to_string(offset) + ")";
-  } else {
+  } else if (offset > 0 || binary) {
     out += ": byte " + std::to_string(offset);
   }
   return out;

@@ -23,8 +23,8 @@ struct SourceLoc {
   bool binary = false;  // read from binary-encoded RIB: the byte offset is printed too
   std::shared_ptr<const SourceLoc> included_from;
 
-  // "file:line:column", "file:line:column (byte N)" for binary input, or "file: byte N" when no
-  // line is known.
+  // "file:line:column", "file:line:column (byte N)" for binary input, "file: byte N" when no
+  // line is known, or just "file".
   std::string to_string() const;
 };
 

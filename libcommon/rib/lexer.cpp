@@ -152,6 +152,7 @@ bool Lexer::next(Token& t) {
     if (p == e) continue;
 
     uint8_t c = *p;
+    t.binary = false;
     t.line = line_;
     t.column = static_cast<uint32_t>(offset() - line_start_ + 1);
     t.offset = offset();

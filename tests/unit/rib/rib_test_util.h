@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <initializer_list>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -83,6 +84,14 @@ class ChunkedSource final : public base::ByteSource {
   size_t pos_ = 0;
   size_t reads_ = 0;
 };
+
+// Concatenation without operator+ temporaries (GCC 12 reports false -Wrestrict overlaps on
+// `"literal" + std::string` chains).
+inline std::string cat(std::initializer_list<std::string_view> parts) {
+  std::string out;
+  for (std::string_view p : parts) out.append(p);
+  return out;
+}
 
 // Printable form of a string: control and high bytes as \xNN.
 inline std::string quote(std::string_view s) {

@@ -1,0 +1,17 @@
+# Benchmarks (Google Benchmark): parse speed on a generated ~100 MB RIB and its binary and gzip
+# twins. The data is generated under build/bench-data on first use (never in the source tree).
+set(RIBKIT_BENCH_DATA_DIR ${CMAKE_BINARY_DIR}/bench-data)
+
+add_library(bench_data STATIC bench_data.cpp)
+target_link_libraries(bench_data PUBLIC common)
+target_compile_options(bench_data PRIVATE ${RIBKIT_WARNINGS})
+target_compile_definitions(bench_data PUBLIC RIBKIT_BENCH_DATA_DIR="${RIBKIT_BENCH_DATA_DIR}")
+
+add_executable(bench_parse bench_parse.cpp)
+target_link_libraries(bench_parse PRIVATE bench_data common benchmark::benchmark)
+target_compile_options(bench_parse PRIVATE ${RIBKIT_WARNINGS})
+
+# bench_make_rib [DIR]: writes the data files (if missing) and prints their paths.
+add_executable(bench_make_rib bench_make_rib.cpp)
+target_link_libraries(bench_make_rib PRIVATE bench_data common)
+target_compile_options(bench_make_rib PRIVATE ${RIBKIT_WARNINGS})
