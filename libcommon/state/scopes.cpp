@@ -73,7 +73,37 @@ std::string_view begin_name(rib::BlockKind k) {
   return "";
 }
 
+// Integer and string handles name the same light or object (rib.md 7.6: Aqsis, RiCPP2).
+std::string handle_key(const rib::Arg& a) {
+  return a.kind == rib::ArgKind::integer ? std::to_string(a.i) : a.s;
+}
+
 }  // namespace
+
+bool ScopeValidator::check_handle(const rib::Call& call) {
+  switch (call.id) {
+    case rib::RequestId::LightSource:
+    case rib::RequestId::AreaLightSource:
+      lights_.insert(handle_key(call.args[1]));
+      return true;
+    case rib::RequestId::ObjectBegin:
+      objects_.insert(handle_key(call.args[0]));
+      return true;
+    case rib::RequestId::Illuminate:
+    case rib::RequestId::ObjectInstance: {
+      if (fragment_) return true;
+      bool light = call.id == rib::RequestId::Illuminate;
+      const std::string key = handle_key(call.args[0]);
+      if ((light ? lights_ : objects_).count(key)) return true;
+      diag_.error(base::ErrorCode::badhandle, call.loc,
+                  std::string(call.name()) + ": no " + (light ? "light" : "object") +
+                      " with handle " + key + "; ignored");
+      return false;
+    }
+    default:
+      return true;
+  }
+}
 
 Scope ScopeStack::current() const {
   for (auto it = blocks_.rbegin(); it != blocks_.rend(); ++it) {
@@ -153,6 +183,7 @@ void ScopeValidator::request(const rib::Call& call) {
     diag_.error(code, call.loc, message + "; ignored");
     return;
   }
+  if (!check_handle(call)) return;
   if (info.block == rib::BlockAction::open) stack_.push(info.block_kind, call.loc);
   ForwardingHandler::request(call);
 }

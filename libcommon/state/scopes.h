@@ -2,6 +2,8 @@
 // every ...End closes the innermost open block of its kind. Table-driven from requests.def.
 #pragma once
 
+#include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "base/diagnostics.h"
@@ -41,10 +43,12 @@ class ScopeStack {
 
 // A filter that reports nesting and scope errors and drops the offending request (a stray or
 // crossed ...End, an option inside a world, geometry outside one), passing everything else on.
+// Outside fragment mode it also checks that Illuminate and ObjectInstance name a light or object
+// defined earlier (RIE_BADHANDLE); a fragment's handles may come from the file that reads it.
 class ScopeValidator final : public rib::ForwardingHandler {
  public:
   ScopeValidator(rib::Handler& next, base::Diagnostics& diagnostics, bool fragment)
-      : ForwardingHandler(next), diag_(diagnostics), stack_(fragment) {}
+      : ForwardingHandler(next), diag_(diagnostics), stack_(fragment), fragment_(fragment) {}
 
   void request(const rib::Call& call) override;
   // Call at the end of the stream: warns about blocks left open.
@@ -53,8 +57,13 @@ class ScopeValidator final : public rib::ForwardingHandler {
   const ScopeStack& stack() const { return stack_; }
 
  private:
+  bool check_handle(const rib::Call& call);
+
   base::Diagnostics& diag_;
   ScopeStack stack_;
+  bool fragment_;
+  std::unordered_set<std::string> lights_;
+  std::unordered_set<std::string> objects_;
 };
 
 }  // namespace state

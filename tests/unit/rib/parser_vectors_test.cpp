@@ -689,18 +689,40 @@ TEST(AsciiCases, A42InlineDeclarationsDoNotPersist) {
 }
 
 // rib.md 6.1 and 11.2 A42: an undeclared token is an error (severity error), not a warning.
+// A42 outside shader requests: an undeclared token is an error and its pair is dropped.
 TEST(AsciiCases, A42UndeclaredTokenIsAnError) {
-  Parsed p = parse(kA42);
+  Parsed p = parse(
+      "Declare \"foo\" \"uniform float\"\nAttribute \"user\" \"foo\" 1\n"
+      "Attribute \"user\" \"varying float[2] st2\" [1 2]\nAttribute \"user\" \"st2\" [1 2]");
   EXPECT_FALSE(p.ok);
   ASSERT_EQ(p.error_diags().size(), 1u) << p.messages();
   EXPECT_EQ(p.error_diags()[0].code, ErrorCode::badtoken);
   EXPECT_EQ(p.error_diags()[0].loc.line, 4u);
   EXPECT_NE(p.error_diags()[0].message.find("st2"), std::string::npos);
-  std::vector<const Call*> surfaces = p.calls(RequestId::Surface);
+  std::vector<const Call*> attributes = p.calls(RequestId::Attribute);
   // rib.md 10.3.4: for an attribute the undeclared pair is dropped, the request kept.
-  if (surfaces.size() > 2) {
-    EXPECT_EQ(surfaces[2]->find("st2"), nullptr) << show(*surfaces[2]);
-  }
+  ASSERT_EQ(attributes.size(), 3u);
+  EXPECT_EQ(attributes[2]->find("st2"), nullptr) << show(*attributes[2]);
+}
+
+// A42 as written (Surface): a shader's parameters are declared by the shader itself, as PRMan
+// reads them from the compiled shader, so the parser keeps an undeclared pair with the type its
+// value shows and warns, instead of losing it.
+TEST(AsciiCases, A42UndeclaredShaderParameterIsKeptWithAWarning) {
+  Parsed p = parse(kA42);
+  EXPECT_TRUE(p.ok) << p.messages();
+  EXPECT_TRUE(p.error_diags().empty()) << p.messages();
+  bool warned = false;
+  for (const auto& d : p.diags)
+    if (d.severity == base::Severity::warning && d.loc.line == 4u &&
+        d.message.find("st2") != std::string::npos)
+      warned = true;
+  EXPECT_TRUE(warned) << p.messages();
+  std::vector<const Call*> surfaces = p.calls(RequestId::Surface);
+  ASSERT_EQ(surfaces.size(), 3u);
+  const rib::Param* st2 = surfaces[2]->find("st2");
+  ASSERT_NE(st2, nullptr);
+  EXPECT_EQ(st2->floats, (std::vector<float>{1, 2}));
 }
 
 // rib.md 6.1: a bare value is a one-element array, for strings too; integer-typed values.

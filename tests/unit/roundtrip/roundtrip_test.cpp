@@ -101,7 +101,8 @@ size_t mesh_values(const std::vector<Event>& events) {
       case rib::RequestId::SubdivisionMesh:
         for (const auto& p : e.call.params) n += p.floats.size();
         break;
-      default: break;
+      default:
+        break;
     }
   }
   return n;
@@ -144,7 +145,7 @@ TEST(RoundTrip, EveryFileKeepsItsRequestStream) {
 TEST(RoundTrip, FloatsSurviveAsciiExactly) {
   // Shortest round-trip printing: every float pattern class reads back to the same bits.
   std::string rib = "Translate";
-  std::vector<float> values = {0.1f,       -0.0f,   1e-45f,    3.4028235e38f, 1.17549435e-38f,
+  std::vector<float> values = {0.1f,        -0.0f,      1e-45f,   3.4028235e38f, 1.17549435e-38f,
                                123456789.f, 0.3333333f, -2.5e-7f, 16777217.f,    1.f / 3.f};
   uint32_t bits = 0x3f800001u;
   for (int i = 0; i < 2000; ++i) {
