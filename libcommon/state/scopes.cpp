@@ -157,6 +157,12 @@ void ScopeValidator::request(const rib::Call& call) {
     return;
   }
   Scope scope = stack_.current();
+  if (scope == Scope::unknown && stack_.empty() &&
+      (info.kind == rib::RequestKind::option || call.id == rib::RequestId::FrameBegin ||
+       call.id == rib::RequestId::WorldBegin)) {
+    stack_.outer_is_top();
+    scope = Scope::top;
+  }
   if (!(info.scopes & scope_bit(scope))) {
     base::ErrorCode code = base::ErrorCode::illstate;
     std::string why;

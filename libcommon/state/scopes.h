@@ -30,6 +30,9 @@ class ScopeStack {
   const base::SourceLoc& innermost_location() const { return blocks_.back().loc; }
 
   void push(rib::BlockKind kind, const base::SourceLoc& loc) { blocks_.push_back({kind, loc}); }
+  // A fragment whose outer level holds an option (or a frame) is a scene header after all: its
+  // outer level is then known to be the top level.
+  void outer_is_top() { fragment_ = false; }
   void pop() { blocks_.pop_back(); }
 
  private:

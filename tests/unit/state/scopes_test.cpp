@@ -64,6 +64,9 @@ TEST(Scopes, GeometryOutsideWorldOnlyInAWholeScene) {
   Result fragment = validate("Sphere 1 -1 1 360\n", true);
   EXPECT_EQ(fragment.errors(), 0u);
   EXPECT_EQ(fragment.delivered, (std::vector<std::string>{"Sphere"}));
+  // A fragment that sets options is a scene header: geometry after its world is an error.
+  Result header = validate("Format 10 10 1\nWorldBegin\nWorldEnd\nSphere 1 -1 1 360\n", true);
+  EXPECT_TRUE(header.has(base::ErrorCode::notprims));
   // Once a world is open in a fragment, options inside it are errors again.
   Result inside =
       validate("WorldBegin\nAttributeBegin\nPixelSamples 2 2\nAttributeEnd\nWorldEnd\n", true);
