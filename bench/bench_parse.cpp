@@ -13,9 +13,11 @@
 // Rates: bytes_per_second (MiB/s, Google Benchmark's) and MB/s (10^6 bytes) are of the
 // uncompressed RIB; gz_MB/s is of the compressed file. Times are wall-clock (UseRealTime).
 #include <benchmark/benchmark.h>
+
 #include <fcntl.h>
 #include <unistd.h>
 #include <zlib.h>
+#include "app/cli.h"
 
 #include <cstdlib>
 #include <iostream>
@@ -202,6 +204,7 @@ int repetitions() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  app::tune_allocator();  // as every tool does in app::run
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
 

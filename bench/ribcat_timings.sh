@@ -6,6 +6,7 @@
 #
 #   bench/ribcat_timings.sh [BUILD_DIR]      (default: build)
 #   RUNS=5 bench/ribcat_timings.sh
+#   TIMER=bash bench/ribcat_timings.sh      (bash timing even when hyperfine is installed)
 #
 # Rates are 10^6 bytes per second of the input file; for gzip input also of the uncompressed
 # RIB it holds.
@@ -26,6 +27,7 @@ if [[ ! -f $stem.rib || ! -f $stem.bin.rib || ! -f $stem.rib.gz ]]; then
 fi
 
 size() { stat -c %s "$1"; }
+timer=${TIMER:-$(command -v hyperfine >/dev/null && echo hyperfine || echo bash)}
 ascii_bytes=$(size "$stem.rib")
 
 # name | input file | uncompressed bytes | ribcat arguments (before the input)
@@ -42,31 +44,34 @@ conversions=(
 # Prints the median wall-clock seconds of `runs` runs of the shell command $1.
 median_seconds() {
   local cmd=$1
-  if command -v hyperfine >/dev/null; then
-    local json
+  if [[ $timer == hyperfine ]]; then
+    local json err
     json=$(mktemp)
-    hyperfine --style none --warmup 1 --runs "$runs" --export-json "$json" "$cmd" >/dev/null
+    err=$(mktemp)
+    hyperfine --style none --warmup 1 --runs "$runs" --export-json "$json" "$cmd" >/dev/null 2>"$err" ||
+      { cat "$err" >&2; exit 1; }
+    if grep -q outlier "$err"; then echo "  (hyperfine saw statistical outliers: a busy machine?)" >&2; fi
     if command -v jq >/dev/null; then
       jq -r '.results[0].median' "$json"
     else
       python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["results"][0]["median"])' "$json"
     fi
-    rm -f "$json"
+    rm -f "$json" "$err"
     return
   fi
   bash -c "$cmd" # warm-up
   local times=() t0 t1 i
   for ((i = 0; i < runs; ++i)); do
     t0=$(date +%s.%N)
-    bash -c "$cmd"
+    bash -c "$cmd" || exit 1
     t1=$(date +%s.%N)
-    times+=("$(echo "$t1 - $t0" | bc -l)")
+    times+=("$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')")
   done
   printf '%s\n' "${times[@]}" | sort -g | awk '{ t[NR] = $1 } END { print t[int((NR + 1) / 2)] }'
 }
 
 echo "ribcat: $ribcat"
-echo "timer: $(command -v hyperfine >/dev/null && hyperfine --version || echo 'bash date +%s.%N'), median of $runs run(s)"
+echo "timer: $([[ $timer == hyperfine ]] && hyperfine --version || echo 'bash date +%s.%N'), median of $runs run(s) after one warm-up run"
 printf '%-16s %12s %10s %12s %14s\n' conversion "input MB" seconds "input MB/s" "RIB MB/s"
 for entry in "${conversions[@]}"; do
   IFS='|' read -r name input rib_bytes args <<<"$entry"

@@ -1,12 +1,20 @@
 #include "app/cli.h"
 
+#include <malloc.h>
+
 #include <iostream>
 
 #include "base/stream.h"
 
 namespace app {
 
+void tune_allocator() {
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+}
+
 int run(CLI::App& cli, int argc, char** argv, const std::function<int()>& body) {
+  tune_allocator();
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -6,8 +6,13 @@
 
 #include <array>
 #include <cerrno>
+#include <condition_variable>
 #include <cstdio>
 #include <cstring>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <vector>
 
 namespace base {
@@ -81,17 +86,21 @@ class PrefixedSource final : public ByteSource {
   std::unique_ptr<ByteSource> rest_;
 };
 
-class GzipSource final : public ByteSource {
+// Inflates gzip data (all members of a concatenated file) on the calling thread.
+class Inflater {
  public:
-  explicit GzipSource(std::unique_ptr<ByteSource> raw) : raw_(std::move(raw)), in_(kChunk) {
+  explicit Inflater(std::unique_ptr<ByteSource> raw) : raw_(std::move(raw)), in_(kChunk) {
     std::memset(&z_, 0, sizeof z_);
     // 16 + MAX_WBITS: gzip wrapper only.
     if (inflateInit2(&z_, 16 + MAX_WBITS) != Z_OK)
       throw StreamError(raw_->name() + ": cannot initialise zlib");
   }
-  ~GzipSource() override { inflateEnd(&z_); }
+  ~Inflater() { inflateEnd(&z_); }
+  Inflater(const Inflater&) = delete;
+  Inflater& operator=(const Inflater&) = delete;
 
-  size_t read(uint8_t* data, size_t size) override {
+  // Like ByteSource::read.
+  size_t read(uint8_t* data, size_t size) {
     if (size == 0 || done_) return 0;
     z_.next_out = data;
     z_.avail_out = static_cast<uInt>(std::min<size_t>(size, 1u << 30));
@@ -121,7 +130,7 @@ class GzipSource final : public ByteSource {
     }
     return static_cast<size_t>(z_.next_out - data);
   }
-  const std::string& name() const override { return raw_->name(); }
+  const std::string& name() const { return raw_->name(); }
 
  private:
   std::unique_ptr<ByteSource> raw_;
@@ -129,6 +138,104 @@ class GzipSource final : public ByteSource {
   z_stream z_;
   bool member_started_ = false;
   bool done_ = false;
+};
+
+// Inflates on a worker thread, a few blocks ahead of the reader, so that inflating and parsing
+// overlap on two cores; the bytes delivered are the same as inflating in line.
+class GzipSource final : public ByteSource {
+ public:
+  explicit GzipSource(std::unique_ptr<ByteSource> raw)
+      : inflater_(std::move(raw)), name_(inflater_.name()) {
+    for (int i = 0; i < kBlocks; ++i) free_.emplace_back(kBlockSize);
+    worker_ = std::thread([this] { work(); });
+  }
+  ~GzipSource() override {
+    {
+      std::lock_guard lock(mutex_);
+      stop_ = true;
+    }
+    changed_.notify_all();
+    worker_.join();
+  }
+
+  size_t read(uint8_t* data, size_t size) override {
+    while (current_pos_ == current_size_) {
+      std::unique_lock lock(mutex_);
+      if (!current_.empty()) free_.push_back(std::move(current_));
+      current_.clear();
+      current_pos_ = current_size_ = 0;
+      changed_.notify_all();
+      changed_.wait(lock, [this] { return !ready_.empty() || finished_; });
+      if (ready_.empty()) {
+        if (error_) std::rethrow_exception(error_);
+        return 0;
+      }
+      current_ = std::move(ready_.front().data);
+      current_size_ = ready_.front().size;
+      ready_.pop_front();
+    }
+    size_t n = std::min(size, current_size_ - current_pos_);
+    std::memcpy(data, current_.data() + current_pos_, n);
+    current_pos_ += n;
+    return n;
+  }
+  const std::string& name() const override { return name_; }
+
+ private:
+  static constexpr int kBlocks = 4;
+  static constexpr size_t kBlockSize = size_t{1} << 20;
+  struct Block {
+    std::vector<uint8_t> data;
+    size_t size;
+  };
+
+  void work() {
+    try {
+      for (;;) {
+        std::vector<uint8_t> block;
+        {
+          std::unique_lock lock(mutex_);
+          changed_.wait(lock, [this] { return stop_ || !free_.empty(); });
+          if (stop_) break;
+          block = std::move(free_.back());
+          free_.pop_back();
+        }
+        size_t filled = 0;
+        while (filled < block.size()) {
+          size_t n = inflater_.read(block.data() + filled, block.size() - filled);
+          if (n == 0) break;
+          filled += n;
+        }
+        std::lock_guard lock(mutex_);
+        if (filled > 0) ready_.push_back({std::move(block), filled});
+        if (filled < kBlockSize) {
+          finished_ = true;
+          changed_.notify_all();
+          break;
+        }
+        changed_.notify_all();
+      }
+    } catch (...) {
+      std::lock_guard lock(mutex_);
+      error_ = std::current_exception();
+      finished_ = true;
+    }
+    changed_.notify_all();
+  }
+
+  Inflater inflater_;
+  std::string name_;
+  std::thread worker_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<Block> ready_;
+  std::vector<std::vector<uint8_t>> free_;
+  bool stop_ = false;
+  bool finished_ = false;
+  std::exception_ptr error_;
+  std::vector<uint8_t> current_;
+  size_t current_pos_ = 0;
+  size_t current_size_ = 0;
 };
 
 class FdSink final : public ByteSink {

@@ -28,6 +28,106 @@ uint32_t load_be32(const uint8_t* p) {
   return (uint32_t{p[0]} << 24) | (uint32_t{p[1]} << 16) | (uint32_t{p[2]} << 8) | p[3];
 }
 
+// Big-endian two's complement of 1 to 4 bytes (rib.md 3.3: signed).
+int64_t decode_signed(const uint8_t* b, size_t n) {
+  uint64_t u = 0;
+  for (size_t i = 0; i < n; ++i) u = (u << 8) | b[i];
+  int64_t s = static_cast<int64_t>(u);
+  if (b[0] & 0x80) s -= int64_t{1} << (8 * n);
+  return s;
+}
+
+enum class NumberScan { integer, real, malformed, bad_exponent };
+
+// Scans the ASCII number grammar of rib.md 2.3 at p (p < e), advancing p past what it used.
+// Integers without '.' or exponent that fit in int64 are integers; anything else is a real,
+// converted with correct rounding (Clinger's fast path, else from_chars).
+NumberScan scan_number(const uint8_t*& p, const uint8_t* e, int64_t* integer, double* real) {
+  const uint8_t* start = p;
+  bool negative = false;
+  if (*p == '+' || *p == '-') {
+    negative = *p == '-';
+    ++p;
+  }
+  const uint8_t* digits_start = p;
+  uint64_t mantissa = 0;
+  int significant = 0;
+  int exp10 = 0;
+  bool any_digit = false;
+  bool truncated = false;
+  bool is_real = false;
+  for (; p < e && is_digit(*p); ++p) {
+    any_digit = true;
+    unsigned d = *p - '0';
+    if (mantissa == 0 && d == 0) continue;
+    if (significant < 19) {
+      mantissa = mantissa * 10 + d;
+      ++significant;
+    } else {
+      ++exp10;
+      truncated = true;
+    }
+  }
+  if (p < e && *p == '.') {
+    is_real = true;
+    for (++p; p < e && is_digit(*p); ++p) {
+      any_digit = true;
+      unsigned d = *p - '0';
+      if (mantissa == 0 && d == 0) {
+        --exp10;
+      } else if (significant < 19) {
+        mantissa = mantissa * 10 + d;
+        ++significant;
+        --exp10;
+      } else {
+        truncated = true;
+      }
+    }
+  }
+  if (!any_digit) return NumberScan::malformed;
+  if (p < e && (*p == 'e' || *p == 'E')) {
+    const uint8_t* q = p + 1;
+    bool exp_negative = false;
+    if (q < e && (*q == '+' || *q == '-')) {
+      exp_negative = *q == '-';
+      ++q;
+    }
+    if (q >= e || !is_digit(*q)) {
+      p = q;
+      return NumberScan::bad_exponent;
+    }
+    int exponent = 0;
+    for (; q < e && is_digit(*q); ++q)
+      if (exponent < 100000) exponent = exponent * 10 + (*q - '0');
+    exp10 += exp_negative ? -exponent : exponent;
+    is_real = true;
+    p = q;
+  }
+  if (!is_real && !truncated && mantissa <= static_cast<uint64_t>(INT64_MAX)) {
+    *integer = negative ? -static_cast<int64_t>(mantissa) : static_cast<int64_t>(mantissa);
+    return NumberScan::integer;
+  }
+  double value;
+  if (!truncated && mantissa <= (uint64_t{1} << 53) && exp10 >= -22 && exp10 <= 22) {
+    // Exact operands and one correctly rounded operation.
+    value = static_cast<double>(mantissa);
+    value = exp10 < 0 ? value / kPow10[-exp10] : value * kPow10[exp10];
+  } else {
+    // from_chars is locale-free and correctly rounded; the sign was consumed above.
+    auto [end, ec] = std::from_chars(reinterpret_cast<const char*>(digits_start),
+                                     reinterpret_cast<const char*>(p), value);
+    (void)end;
+    if (ec == std::errc::result_out_of_range) {
+      value = exp10 > 0 ? HUGE_VAL : 0.0;
+    } else if (ec != std::errc()) {
+      (void)start;
+      return NumberScan::malformed;
+    }
+  }
+  *real = negative ? -value : value;
+  return NumberScan::real;
+}
+
 std::string hex_byte(uint8_t b) {
   static const char* digits = "0123456789ABCDEF";
   return std::string("0x") + digits[b >> 4] + digits[b & 15];
@@ -192,99 +292,155 @@ bool Lexer::lex_number(Token& t) {
   const uint8_t* start = buf_.data() + pos_;
   const uint8_t* e = buf_.data() + end_;
   const uint8_t* p = start;
-  bool negative = false;
-  if (*p == '+' || *p == '-') {
-    negative = *p == '-';
-    ++p;
-  }
-  const uint8_t* digits_start = p;
-  uint64_t mantissa = 0;
-  int significant = 0;
-  int exp10 = 0;
-  bool any_digit = false;
-  bool truncated = false;
-  bool real = false;
-  for (; p < e && is_digit(*p); ++p) {
-    any_digit = true;
-    unsigned d = *p - '0';
-    if (mantissa == 0 && d == 0) continue;
-    if (significant < 19) {
-      mantissa = mantissa * 10 + d;
-      ++significant;
-    } else {
-      ++exp10;
-      truncated = true;
-    }
-  }
-  if (p < e && *p == '.') {
-    real = true;
-    for (++p; p < e && is_digit(*p); ++p) {
-      any_digit = true;
-      unsigned d = *p - '0';
-      if (mantissa == 0 && d == 0) {
-        --exp10;
-      } else if (significant < 19) {
-        mantissa = mantissa * 10 + d;
-        ++significant;
-        --exp10;
-      } else {
-        truncated = true;
-      }
-    }
-  }
-  if (!any_digit) {
-    pos_ = static_cast<size_t>(p - buf_.data());
-    return error(t, "malformed number \"" + std::string(start, p) + "\"");
-  }
-  if (p < e && (*p == 'e' || *p == 'E')) {
-    const uint8_t* q = p + 1;
-    bool exp_negative = false;
-    if (q < e && (*q == '+' || *q == '-')) {
-      exp_negative = *q == '-';
-      ++q;
-    }
-    if (q >= e || !is_digit(*q)) {
-      pos_ = static_cast<size_t>(q - buf_.data());
-      return error(t, "malformed exponent in number \"" + std::string(start, q) + "\"");
-    }
-    int exponent = 0;
-    for (; q < e && is_digit(*q); ++q)
-      if (exponent < 100000) exponent = exponent * 10 + (*q - '0');
-    exp10 += exp_negative ? -exponent : exponent;
-    real = true;
-    p = q;
-  }
+  int64_t integer = 0;
+  double real = 0;
+  NumberScan scan = scan_number(p, e, &integer, &real);
   if (static_cast<size_t>(p - start) >= kMaxWord && p == e) {
     pos_ = static_cast<size_t>(p - buf_.data());
     while (peek() >= 0 && is_digit(static_cast<uint8_t>(peek()))) ++pos_;
     return error(t, "number longer than " + std::to_string(kMaxWord) + " characters");
   }
   pos_ = static_cast<size_t>(p - buf_.data());
-
-  if (!real && !truncated && mantissa <= static_cast<uint64_t>(INT64_MAX)) {
-    t.kind = TokenKind::integer;
-    t.integer = negative ? -static_cast<int64_t>(mantissa) : static_cast<int64_t>(mantissa);
-    return true;
-  }
-  t.kind = TokenKind::real;
-  double value;
-  if (!truncated && mantissa <= (uint64_t{1} << 53) && exp10 >= -22 && exp10 <= 22) {
-    // Exact operands and one correctly rounded operation (Clinger's fast path).
-    value = static_cast<double>(mantissa);
-    value = exp10 < 0 ? value / kPow10[-exp10] : value * kPow10[exp10];
-  } else {
-    // from_chars is locale-free and correctly rounded; the sign was consumed above.
-    auto [end, ec] = std::from_chars(reinterpret_cast<const char*>(digits_start),
-                                     reinterpret_cast<const char*>(p), value);
-    if (ec == std::errc::result_out_of_range) {
-      value = exp10 > 0 ? HUGE_VAL : 0.0;
-    } else if (ec != std::errc()) {
+  switch (scan) {
+    case NumberScan::integer:
+      t.kind = TokenKind::integer;
+      t.integer = integer;
+      return true;
+    case NumberScan::real:
+      t.kind = TokenKind::real;
+      t.real = real;
+      return true;
+    case NumberScan::malformed:
       return error(t, "malformed number \"" + std::string(start, p) + "\"");
-    }
-    (void)end;
+    case NumberScan::bad_exponent:
+      return error(t, "malformed exponent in number \"" + std::string(start, p) + "\"");
   }
-  t.real = negative ? -value : value;
   return true;
+}
+
+bool Lexer::skip_blanks() {
+  for (;;) {
+    if (end_ - pos_ < kMaxWord) fill(kMaxWord);
+    const uint8_t* p = buf_.data() + pos_;
+    const uint8_t* e = buf_.data() + end_;
+    while (p < e) {
+      uint8_t c = *p;
+      if (c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f') {
+        ++p;
+      } else if (c == '\n') {
+        ++p;
+        ++line_;
+        line_start_ = base_offset_ + static_cast<uint64_t>(p - buf_.data());
+      } else {
+        break;
+      }
+    }
+    pos_ = static_cast<size_t>(p - buf_.data());
+    if (p < e) return true;
+    if (eof_) return false;
+  }
+}
+
+// The bulk readers work on the buffer directly; near its end they refill first, so that a number
+// never runs past the bytes they look at (kMaxWord is longer than any number they accept).
+template <typename Accept>
+size_t Lexer::read_run(size_t limit, Accept&& accept) {
+  size_t appended = 0;
+  while (appended < limit && !stopped_) {
+    if (end_ - pos_ < kMaxWord) fill(kMaxWord);
+    const uint8_t* const base = buf_.data();
+    const uint8_t* p = base + pos_;
+    const uint8_t* const e = base + end_;
+    if (p == e) break;
+    const uint8_t* const safe = eof_ ? e : e - std::min<size_t>(kMaxWord, end_ - pos_) + 1;
+    bool stop = false;
+    while (p < safe && appended < limit) {
+      uint8_t c = *p;
+      if (c == ' ' || c == '\t' || c == '\r') {
+        ++p;
+        continue;
+      }
+      if (c == '\n') {
+        ++p;
+        ++line_;
+        line_start_ = base_offset_ + static_cast<uint64_t>(p - base);
+        continue;
+      }
+      const uint8_t* q = p;
+      if (!accept(q, e)) {
+        stop = true;
+        break;
+      }
+      p = q;
+      ++appended;
+    }
+    pos_ = static_cast<size_t>(p - base);
+    if (stop || (eof_ && p == e)) break;
+  }
+  return appended;
+}
+
+size_t Lexer::read_floats(std::vector<float>& out, size_t limit) {
+  return read_run(limit, [&](const uint8_t*& p, const uint8_t* e) {
+    uint8_t c = *p;
+    if (is_digit(c) || c == '+' || c == '-' || c == '.') {
+      const uint8_t* q = p;
+      int64_t integer;
+      double real;
+      NumberScan scan = scan_number(q, e, &integer, &real);
+      // Errors and numbers that might go on past the buffer take the token path.
+      if (scan == NumberScan::malformed || scan == NumberScan::bad_exponent || (q == e && !eof_))
+        return false;
+      out.push_back(scan == NumberScan::integer ? static_cast<float>(integer)
+                                                : static_cast<float>(real));
+      p = q;
+      return true;
+    }
+    if (c >= 0x80 && c <= 0x8f) {
+      size_t n = (c & 3u) + 1;
+      if (static_cast<size_t>(e - p) < n + 1) return false;
+      unsigned d = (c >> 2) & 3u;
+      int64_t v = decode_signed(p + 1, n);
+      out.push_back(d == 0 ? static_cast<float>(v)
+                           : static_cast<float>(static_cast<double>(v) /
+                                                static_cast<double>(uint64_t{1} << (8 * d))));
+      p += n + 1;
+      return true;
+    }
+    if (c == 0xa4) {
+      if (e - p < 5) return false;
+      out.push_back(std::bit_cast<float>(load_be32(p + 1)));
+      p += 5;
+      return true;
+    }
+    return false;
+  });
+}
+
+size_t Lexer::read_ints(std::vector<int32_t>& out, size_t limit) {
+  return read_run(limit, [&](const uint8_t*& p, const uint8_t* e) {
+    uint8_t c = *p;
+    if (c >= 0x80 && c <= 0x83) {
+      size_t n = (c & 3u) + 1;
+      if (static_cast<size_t>(e - p) < n + 1) return false;
+      out.push_back(static_cast<int32_t>(decode_signed(p + 1, n)));
+      p += n + 1;
+      return true;
+    }
+    if (is_digit(c) || c == '+' || c == '-') {
+      const uint8_t* q = p;
+      int64_t integer;
+      double real;
+      NumberScan scan = scan_number(q, e, &integer, &real);
+      if (scan != NumberScan::integer || (q == e && !eof_) || integer < INT32_MIN ||
+          integer > INT32_MAX)
+        return false;  // reals, errors and out-of-range values take the token path
+      out.push_back(static_cast<int32_t>(integer));
+      p = q;
+      return true;
+    }
+    return false;
+  });
 }
 
 bool Lexer::lex_name(Token& t) {
@@ -543,11 +699,9 @@ bool Lexer::lex_binary(Token& t, uint8_t lead) {
     // Integer (d = 0) or fixed point: w+1 big-endian bytes, signed (rib.md 3.3), / 256^d.
     size_t n = (lead & 3u) + 1;
     unsigned d = (lead >> 2) & 3u;
-    if (!read_bytes(b, n)) return truncated("binary number");
-    uint64_t u = 0;
-    for (size_t i = 0; i < n; ++i) u = (u << 8) | b[i];
-    int64_t s = static_cast<int64_t>(u);
-    if (b[0] & 0x80) s -= int64_t{1} << (8 * n);
+    if (!fill(n)) return truncated("binary number");
+    int64_t s = decode_signed(buf_.data() + pos_, n);
+    pos_ += n;
     if (d == 0) {
       t.kind = TokenKind::integer;
       t.integer = s;
@@ -662,16 +816,17 @@ bool Lexer::lex_binary(Token& t, uint8_t lead) {
       t.kind = TokenKind::error;
       return true;
     }
-    // Grow with the data actually present, never with the claimed count alone.
+    // Reserve for the claimed count only up to a modest size; beyond it, grow with the data
+    // actually present, so a short file claiming a huge array allocates nothing large.
+    t.floats.reserve(static_cast<size_t>(std::min<uint64_t>(count, uint64_t{1} << 22)));
     uint64_t left = count;
     while (left > 0) {
       if (end_ - pos_ < 4 && !fill(4)) return truncated("binary float array");
       size_t n = static_cast<size_t>(std::min<uint64_t>(left, (end_ - pos_) / 4));
-      size_t old = t.floats.size();
-      t.floats.resize(old + n);
+      t.floats.reserve(t.floats.size() + n);
       const uint8_t* src = buf_.data() + pos_;
-      float* dst = t.floats.data() + old;
-      for (size_t i = 0; i < n; ++i) dst[i] = std::bit_cast<float>(load_be32(src + 4 * i));
+      for (size_t i = 0; i < n; ++i)
+        t.floats.push_back(std::bit_cast<float>(load_be32(src + 4 * i)));
       pos_ += 4 * n;
       left -= n;
     }

@@ -63,6 +63,14 @@ class Lexer {
   // Reads the next token into `token` (reusing its storage). Returns false at the end of input.
   bool next(Token& token);
 
+  // Bulk reading for the inside of arrays: appends up to `limit` numbers (ASCII, or binary
+  // integers, fixed-point numbers and floats) that follow directly, whitespace between them
+  // allowed, and stops before anything else: a bracket, a comment, a string, a lexical error or
+  // an unusual form, which the caller then reads with next(). Returns how many were appended.
+  size_t read_floats(std::vector<float>& out, size_t limit);
+  // The same for integer arrays: stops before reals and out-of-range values too.
+  size_t read_ints(std::vector<int32_t>& out, size_t limit);
+
   // Full location of a token of this input (file name and archive stack included).
   base::SourceLoc location(const Token& token) const;
   const std::string& file_name() const { return file_; }
@@ -79,6 +87,9 @@ class Lexer {
   bool error(Token& t, std::string message);
 
   bool lex_number(Token& t);
+  bool skip_blanks();  // whitespace and line counting; false at the end of input
+  template <typename Accept>
+  size_t read_run(size_t limit, Accept&& accept);
   bool lex_name(Token& t);
   bool lex_string(Token& t);
   bool lex_comment(Token& t);

@@ -48,6 +48,8 @@ std::string suggestion(const std::string& name) {
   return "";
 }
 
+bool integer_value(const Token& t, bool lenient, int32_t* out, std::string* why, bool* warn);
+
 bool takes_shader_parameters(RequestId id) {
   switch (id) {
     case RequestId::Surface:
@@ -155,11 +157,47 @@ bool Parser::parse() {
   return diag_.error_count() == errors_at_start_;
 }
 
+// Arrays of one request are kept, emptied, for the next, so that large meshes do not pay for
+// fresh allocations (and the page faults behind them) on every request.
+void Parser::recycle() {
+  // In reverse, so that the next request's first array gets this one's first array back: the
+  // same position usually needs the same size.
+  for (auto a = call_.args.rbegin(); a != call_.args.rend(); ++a)
+    arg_pool_.push_back(std::move(*a));
+  for (auto p = call_.params.rbegin(); p != call_.params.rend(); ++p)
+    param_pool_.push_back(std::move(*p));
+  call_.args.clear();
+  call_.params.clear();
+}
+
+Arg Parser::take_arg() {
+  if (arg_pool_.empty()) return Arg{};
+  Arg a = std::move(arg_pool_.back());
+  arg_pool_.pop_back();
+  a.i = 0;
+  a.f = 0;
+  a.s.clear();
+  a.ints.clear();
+  a.floats.clear();
+  a.strings.clear();
+  return a;
+}
+
+Param Parser::take_param() {
+  if (param_pool_.empty()) return Param{};
+  Param p = std::move(param_pool_.back());
+  param_pool_.pop_back();
+  p.token.clear();
+  p.floats.clear();
+  p.ints.clear();
+  p.strings.clear();
+  return p;
+}
+
 bool Parser::parse_request() {
   call_.id = tok_.request;
   call_.loc = lexer_.location(tok_);
-  call_.args.clear();
-  call_.params.clear();
+  recycle();
   values_ = 0;
   const RequestInfo& info = call_.info();
   next();
@@ -171,7 +209,7 @@ bool Parser::parse_request() {
       bool takes_string = spec.kind == ArgSpecKind::string || spec.kind == ArgSpecKind::handle;
       if (tok_.kind == TokenKind::string && !takes_string && info.has_params) break;
     }
-    call_.args.emplace_back();
+    call_.args.push_back(take_arg());
     if (!parse_arg(spec, call_.args.back())) return false;
   }
   if (info.has_params) {
@@ -192,8 +230,12 @@ bool Parser::parse_number_array(std::vector<float>& out) {
     next();
     return true;
   }
-  next();
-  while (tok_.kind != TokenKind::array_end) {
+  // Inside the brackets: runs of numbers in bulk, anything else (a comment, say) by token.
+  for (;;) {
+    size_t room = options_.max_request_values - std::min(values_, options_.max_request_values);
+    values_ += lexer_.read_floats(out, room);
+    next();
+    if (tok_.kind == TokenKind::array_end) break;
     if (is_number(tok_)) {
       if (++values_ > options_.max_request_values) {
         error_at_token(
@@ -202,7 +244,6 @@ bool Parser::parse_number_array(std::vector<float>& out) {
         return false;
       }
       out.push_back(number_value(tok_));
-      next();
       continue;
     }
     if (tok_.kind == TokenKind::float_array) {
@@ -215,6 +256,41 @@ bool Parser::parse_number_array(std::vector<float>& out) {
       error_at_token(base::ErrorCode::syntax, "unterminated array (found " + describe(tok_) + ")");
     }
     return false;
+  }
+  next();
+  return true;
+}
+
+bool Parser::parse_int_array(std::vector<int32_t>& out, bool lenient, const std::string& what) {
+  // tok_ is '['.
+  for (;;) {
+    size_t room = options_.max_request_values - std::min(values_, options_.max_request_values);
+    values_ += lexer_.read_ints(out, room);
+    next();
+    if (tok_.kind == TokenKind::array_end) break;
+    if (!is_number(tok_)) {
+      if (tok_.kind != TokenKind::error)
+        error_at_token(base::ErrorCode::syntax,
+                       what + "expected an integer or ']', found " + describe(tok_));
+      return false;
+    }
+    if (++values_ > options_.max_request_values) {
+      error_at_token(base::ErrorCode::limit, "too many values in one request");
+      return false;
+    }
+    int32_t v;
+    std::string why;
+    bool warn = false;
+    if (!integer_value(tok_, lenient, &v, &why, &warn)) {
+      error_at_token(
+          tok_.kind == TokenKind::integer ? base::ErrorCode::range : base::ErrorCode::syntax,
+          what + why);
+      return false;
+    }
+    if (warn)
+      diag_.warning(base::ErrorCode::syntax, lexer_.location(tok_),
+                    std::string(call_.name()) + ": " + what + "real value used as an integer");
+    out.push_back(v);
   }
   next();
   return true;
@@ -344,22 +420,7 @@ bool Parser::parse_arg(const ArgSpec& spec, Arg& out) {
                        "expected an integer array, found " + describe(tok_));
         return false;
       }
-      next();
-      while (tok_.kind != TokenKind::array_end) {
-        if (!is_number(tok_)) {
-          error_at_token(base::ErrorCode::syntax,
-                         "expected an integer or ']', found " + describe(tok_));
-          return false;
-        }
-        if (++values_ > options_.max_request_values) {
-          error_at_token(base::ErrorCode::limit, "too many values in one request");
-          return false;
-        }
-        int32_t v;
-        if (!take_integer(&v)) return false;
-        out.ints.push_back(v);
-      }
-      next();
+      if (!parse_int_array(out.ints, options_.lenient_integers, "")) return false;
       if (spec.count && out.ints.size() != spec.count) {
         error(base::ErrorCode::syntax, "expected " + std::to_string(spec.count) +
                                            " integers, got " + std::to_string(out.ints.size()));
@@ -475,28 +536,7 @@ bool Parser::parse_value(Param& p) {
         next();
         return true;
       }
-      next();
-      while (tok_.kind != TokenKind::array_end) {
-        int32_t v;
-        std::string why;
-        bool warn = false;
-        if (!integer_value(tok_, true, &v, &why, &warn)) {
-          error_at_token(base::ErrorCode::syntax, "\"" + p.token + "\": " + why);
-          return false;
-        }
-        if (warn)
-          diag_.warning(base::ErrorCode::syntax, lexer_.location(tok_),
-                        std::string(call_.name()) + ": \"" + p.token +
-                            "\" is an integer parameter; real value truncated");
-        if (++values_ > options_.max_request_values) {
-          error_at_token(base::ErrorCode::limit, "too many values in one request");
-          return false;
-        }
-        p.ints.push_back(v);
-        next();
-      }
-      next();
-      return true;
+      return parse_int_array(p.ints, true, "\"" + p.token + "\": ");
     }
     // Strings.
     next();
@@ -573,7 +613,7 @@ bool Parser::parse_params() {
         strings = false;
       }
       inferred.type = strings ? ParamType::string : ParamType::float_;
-      Param p;
+      Param p = take_param();
       p.token = token;
       p.decl = inferred;
       if (tok_.kind == TokenKind::array_begin) {
@@ -621,7 +661,7 @@ bool Parser::parse_params() {
       }
       continue;
     }
-    Param p;
+    Param p = take_param();
     p.token.swap(tok_.text);
     p.decl = std::move(*decl);
     next();

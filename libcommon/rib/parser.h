@@ -54,6 +54,7 @@ class Parser {
   bool parse_arg(const ArgSpec& spec, Arg& out);
   bool parse_params();
   bool parse_number_array(std::vector<float>& out);
+  bool parse_int_array(std::vector<int32_t>& out, bool lenient, const std::string& what);
   bool parse_value(Param& param);
   bool check_counts();
   bool apply_declare();
@@ -74,7 +75,13 @@ class Parser {
 
   Token tok_;
   bool have_token_ = false;
+  void recycle();
+  Arg take_arg();
+  Param take_param();
+
   Call call_;
+  std::vector<Arg> arg_pool_;
+  std::vector<Param> param_pool_;
   size_t values_ = 0;  // values in call_ so far
   struct PendingComment {
     bool hint;
