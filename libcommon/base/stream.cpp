@@ -1,6 +1,7 @@
 #include "base/stream.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <zlib.h>
 
@@ -247,6 +248,14 @@ class FdSink final : public ByteSink {
       fd_ = 1;
       return;
     }
+    struct stat st;
+    if (::stat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+      // A device or a pipe (-o /dev/null, a FIFO): written directly, never renamed over.
+      fd_ = ::open(path_.c_str(), O_WRONLY | O_CLOEXEC);
+      if (fd_ < 0) throw StreamError(path_ + ": cannot open for writing: " + errno_text());
+      direct_ = true;
+      return;
+    }
     temp_ = path_ + ".tmp" + std::to_string(::getpid());
     fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
     if (fd_ < 0) throw StreamError(path_ + ": cannot create: " + errno_text());
@@ -254,7 +263,7 @@ class FdSink final : public ByteSink {
   ~FdSink() override {
     if (!path_.empty() && fd_ >= 0) {
       ::close(fd_);
-      ::unlink(temp_.c_str());
+      if (!direct_) ::unlink(temp_.c_str());
     }
   }
   void write(const uint8_t* data, size_t size) override {
@@ -272,10 +281,11 @@ class FdSink final : public ByteSink {
     if (path_.empty()) return;
     if (::close(fd_) != 0) {
       fd_ = -1;
-      ::unlink(temp_.c_str());
+      if (!direct_) ::unlink(temp_.c_str());
       throw StreamError(path_ + ": write error: " + errno_text());
     }
     fd_ = -1;
+    if (direct_) return;
     if (std::rename(temp_.c_str(), path_.c_str()) != 0) {
       ::unlink(temp_.c_str());
       throw StreamError(path_ + ": cannot rename into place: " + errno_text());
@@ -302,6 +312,7 @@ class FdSink final : public ByteSink {
   std::string path_;
   std::string temp_;
   int fd_ = -1;
+  bool direct_ = false;
   std::vector<uint8_t> buffer_;
 };
 

@@ -60,5 +60,8 @@ printf 'Surface "s" "foo" 1\n' >"$tmp/two.rib"
 check "inputs are one stream (Declare carries over)" test $? -eq 0
 check "both inputs are written" test "$(wc -l <"$tmp/out")" -eq 2
 
+"$ribcat" -o /dev/null "$scene"
+check "-o /dev/null writes to the device" test -c /dev/null
+
 echo "$pass passed, $fail failed"
 test "$fail" -eq 0
