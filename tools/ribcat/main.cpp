@@ -24,9 +24,12 @@ int main(int argc, char** argv) {
   std::string output = "-";
   bool ascii = false, binary = false, gzip = false, lenient = false, strict = false;
   int indent = 2;
+  int level = 6;
   cli.add_flag("--ascii,-a", ascii, "write ASCII RIB (the default)");
   cli.add_flag("--binary,-b", binary, "write binary-encoded RIB");
   cli.add_flag("--gzip,-z", gzip, "gzip-compress the output");
+  cli.add_option("--gzip-level", level, "gzip compression level, 1 (fastest) to 9 (smallest)")
+      ->check(CLI::Range(1, 9));
   cli.add_option("-o,--output", output,
                  "output file (default: stdout); written under a "
                  "temporary name and renamed when complete");
@@ -49,7 +52,7 @@ int main(int argc, char** argv) {
     base::StreamSink sink(std::cerr);
     base::Diagnostics diagnostics(sink);
     std::unique_ptr<base::ByteSink> out = base::create_file(output);
-    if (gzip) out = base::compress_gzip(std::move(out));
+    if (gzip) out = base::compress_gzip(std::move(out), level);
 
     rib::WriterOptions options;
     options.encoding = binary ? rib::Encoding::binary : rib::Encoding::ascii;
