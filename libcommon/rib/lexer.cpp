@@ -8,6 +8,9 @@
 namespace rib {
 namespace {
 
+// The read buffer starts small (archives and test inputs are often tiny) and doubles up to
+// kBufferSize while the input keeps filling it.
+constexpr size_t kInitialBuffer = size_t{1} << 14;
 constexpr size_t kBufferSize = size_t{1} << 20;
 // Numbers and request names are lexed from contiguous bytes; longer ones are refused.
 constexpr size_t kMaxWord = 512;
@@ -170,7 +173,7 @@ Lexer::Lexer(base::ByteSource& source, base::Diagnostics& diagnostics, LexerLimi
       limits_(limits),
       included_from_(std::move(included_from)),
       file_(source.name()),
-      buf_(kBufferSize) {
+      buf_(kInitialBuffer) {
   defined_requests_.fill(RequestId::unknown);
 }
 
@@ -184,6 +187,8 @@ bool Lexer::fill(size_t want) {
     end_ -= pos_;
     pos_ = 0;
   }
+  if (buf_.size() < kBufferSize && last_read_filled_)
+    buf_.resize(std::min(kBufferSize, 2 * buf_.size()));
   if (buf_.size() < want) buf_.resize(want);
   while (end_ < want && !eof_) {
     size_t n;
@@ -197,6 +202,7 @@ bool Lexer::fill(size_t want) {
       break;
     }
     if (n == 0) eof_ = true;
+    last_read_filled_ = n > 0 && end_ + n == buf_.size();
     end_ += n;
   }
   return end_ - pos_ >= want;

@@ -110,6 +110,7 @@ class Lexer {
   size_t end_ = 0;
   uint64_t base_offset_ = 0;
   bool eof_ = false;
+  bool last_read_filled_ = false;
   bool stopped_ = false;
 
   uint32_t line_ = 1;
