@@ -230,33 +230,15 @@ bool Lexer::next(Token& t) {
       t.kind = TokenKind::end;
       return false;
     }
-    if (pos_ == end_ && !fill(1)) {
+    // Whitespace, counting lines (LF only, in ASCII context: rib.md 3.7).
+    if (!skip_blanks()) {
       t.kind = TokenKind::end;
       t.line = line_;
       t.column = static_cast<uint32_t>(offset() - line_start_ + 1);
       t.offset = offset();
       return false;
     }
-    // Whitespace, counting lines (LF only, in ASCII context: rib.md 3.7).
     const uint8_t* p = buf_.data() + pos_;
-    const uint8_t* e = buf_.data() + end_;
-    while (p < e) {
-      uint8_t c = *p;
-      if (c == ' ' || c == '\t' || c == '\r') {
-        ++p;
-      } else if (c == '\n') {
-        ++p;
-        ++line_;
-        line_start_ = base_offset_ + static_cast<uint64_t>(p - buf_.data());
-      } else if (c == '\v' || c == '\f') {
-        ++p;
-      } else {
-        break;
-      }
-    }
-    pos_ = static_cast<size_t>(p - buf_.data());
-    if (p == e) continue;
-
     uint8_t c = *p;
     t.binary = false;
     t.line = line_;
