@@ -102,6 +102,12 @@ class Inflater {
 
   // Like ByteSource::read.
   size_t read(uint8_t* data, size_t size) {
+    if (!pending_error_.empty()) {
+      done_ = true;
+      std::string message;
+      message.swap(pending_error_);
+      throw StreamError(message);
+    }
     if (size == 0 || done_) return 0;
     z_.next_out = data;
     z_.avail_out = static_cast<uInt>(std::min<size_t>(size, 1u << 30));
@@ -122,11 +128,17 @@ class Inflater {
         // Another member may follow (concatenated gzip files are one stream).
         member_started_ = false;
         if (inflateReset(&z_) != Z_OK) throw StreamError(raw_->name() + ": zlib reset failed");
-      } else if (rc == Z_BUF_ERROR) {
-        if (z_.avail_in != 0) throw StreamError(raw_->name() + ": corrupt gzip data");
-      } else if (rc != Z_OK) {
-        throw StreamError(raw_->name() + ": corrupt gzip data (" +
-                          (z_.msg ? z_.msg : "zlib error") + ")");
+      } else if (rc != Z_OK && (rc != Z_BUF_ERROR || z_.avail_in != 0)) {
+        std::string message = raw_->name() + ": corrupt gzip data";
+        if (rc != Z_BUF_ERROR)
+          message += std::string(" (") + (z_.msg ? z_.msg : "zlib error") + ")";
+        // Bytes inflated by this same call (a bad checksum comes after the data) are delivered
+        // first; the error follows on the next read.
+        if (z_.next_out != data) {
+          pending_error_ = message;
+          break;
+        }
+        throw StreamError(message);
       }
     }
     return static_cast<size_t>(z_.next_out - data);
@@ -139,6 +151,7 @@ class Inflater {
   z_stream z_;
   bool member_started_ = false;
   bool done_ = false;
+  std::string pending_error_;
 };
 
 // Inflates on a worker thread, a few blocks ahead of the reader, so that inflating and parsing
@@ -202,14 +215,21 @@ class GzipSource final : public ByteSource {
           free_.pop_back();
         }
         size_t filled = 0;
-        while (filled < block.size()) {
-          size_t n = inflater_.read(block.data() + filled, block.size() - filled);
-          if (n == 0) break;
-          filled += n;
+        std::exception_ptr error;
+        try {
+          while (filled < block.size()) {
+            size_t n = inflater_.read(block.data() + filled, block.size() - filled);
+            if (n == 0) break;
+            filled += n;
+          }
+        } catch (...) {
+          error = std::current_exception();
         }
         std::lock_guard lock(mutex_);
+        // What was inflated before damaged data is still delivered, then the error.
         if (filled > 0) ready_.push_back({std::move(block), filled});
-        if (filled < kBlockSize) {
+        if (error || filled < kBlockSize) {
+          error_ = error;
           finished_ = true;
           changed_.notify_all();
           break;

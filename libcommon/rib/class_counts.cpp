@@ -38,6 +38,15 @@ struct Checker {
   }
 };
 
+// Products of counts from the file: a hostile file may ask for 2^31 x 2^31 points. Saturates,
+// and primitive_counts refuses anything that large.
+constexpr int64_t kTooLarge = int64_t{1} << 48;
+int64_t mul(int64_t a, int64_t b) {
+  int64_t r;
+  if (__builtin_mul_overflow(a, b, &r) || r > kTooLarge || r < -kTooLarge) return kTooLarge;
+  return r;
+}
+
 int64_t max_index_plus_one(const std::vector<int32_t>& indices) {
   int64_t m = -1;
   for (int32_t i : indices) m = std::max<int64_t>(m, i);
@@ -71,8 +80,10 @@ int64_t ClassCounts::of(StorageClass c) const {
   return -1;
 }
 
-std::optional<ClassCounts> primitive_counts(const Call& call, const BasisSteps& steps,
-                                            std::string* error, base::ErrorCode* code) {
+namespace {
+
+std::optional<ClassCounts> counts_of(const Call& call, const BasisSteps& steps, std::string* error,
+                                     base::ErrorCode* code) {
   Checker check{error, code};
   const auto& a = call.args;
   ClassCounts c;
@@ -147,14 +158,14 @@ std::optional<ClassCounts> primitive_counts(const Call& call, const BasisSteps& 
           return check.fail(ErrorCode::badtoken, "unknown wrap mode \"" + *w + "\"");
       bool up = uwrap == "periodic", vp = vwrap == "periodic";
       if (position_count(call, true) < 0) return check.missing_position();
-      c.vertex = nu * nv;
+      c.vertex = mul(nu, nv);
       if (type == "bilinear") {
         if (nu < 2 || nv < 2)
           return check.fail(ErrorCode::consistency, "bilinear patch mesh needs nu, nv >= 2");
         int64_t nup = up ? nu : nu - 1, nvp = vp ? nv : nv - 1;
-        c.uniform = nup * nvp;
-        c.varying = nu * nv;
-        c.facevarying = 4 * nup * nvp;
+        c.uniform = mul(nup, nvp);
+        c.varying = mul(nu, nv);
+        c.facevarying = mul(4, mul(nup, nvp));
       } else if (type == "bicubic") {
         if (!steps.known) {
           c.uniform = c.varying = c.facevarying = -1;
@@ -168,9 +179,9 @@ std::optional<ClassCounts> primitive_counts(const Call& call, const BasisSteps& 
                                                         " points does not fit basis steps " +
                                                         std::to_string(steps.ustep) + " and " +
                                                         std::to_string(steps.vstep));
-        c.uniform = nup * nvp;
-        c.varying = (up ? nup : nup + 1) * (vp ? nvp : nvp + 1);
-        c.facevarying = 4 * nup * nvp;
+        c.uniform = mul(nup, nvp);
+        c.varying = mul(up ? nup : nup + 1, vp ? nvp : nvp + 1);
+        c.facevarying = mul(4, mul(nup, nvp));
       } else {
         return check.fail(ErrorCode::badtoken, "unknown patch type \"" + type + "\"");
       }
@@ -190,10 +201,10 @@ std::optional<ClassCounts> primitive_counts(const Call& call, const BasisSteps& 
                               std::to_string(a[7].floats.size()));
       if (position_count(call, false) < 0) return check.missing_position();
       int64_t su = nu - uorder + 1, sv = nv - vorder + 1;
-      c.uniform = su * sv;
-      c.varying = (su + 1) * (sv + 1);
-      c.vertex = nu * nv;
-      c.facevarying = 4 * su * sv;
+      c.uniform = mul(su, sv);
+      c.varying = mul(su + 1, sv + 1);
+      c.vertex = mul(nu, nv);
+      c.facevarying = mul(4, mul(su, sv));
       return c;
     }
     case RequestId::SubdivisionMesh:
@@ -206,6 +217,8 @@ std::optional<ClassCounts> primitive_counts(const Call& call, const BasisSteps& 
         return check.fail(ErrorCode::consistency,
                           "nvertices adds up to " + std::to_string(sum(nverts)) + " but " +
                               std::to_string(verts.size()) + " vertex indices are given");
+      if (a.size() > 3 && a.size() < (call.id == RequestId::SubdivisionMesh ? 7u : 8u))
+        return check.fail(ErrorCode::syntax, "tags need nargs, intargs and floatargs");
       if (a.size() > 3) {
         size_t per_tag = call.id == RequestId::SubdivisionMesh ? 2 : 3;
         const auto& tags = a[3].strings;
@@ -283,6 +296,20 @@ std::optional<ClassCounts> primitive_counts(const Call& call, const BasisSteps& 
     default:
       return std::nullopt;
   }
+}
+
+}  // namespace
+
+std::optional<ClassCounts> primitive_counts(const Call& call, const BasisSteps& steps,
+                                            std::string* error, base::ErrorCode* code) {
+  std::optional<ClassCounts> c = counts_of(call, steps, error, code);
+  if (c && (c->uniform >= kTooLarge || c->varying >= kTooLarge || c->vertex >= kTooLarge ||
+            c->facevarying >= kTooLarge)) {
+    *code = base::ErrorCode::limit;
+    *error = "primitive too large (more than 2^48 values in one class)";
+    return std::nullopt;
+  }
+  return c;
 }
 
 }  // namespace rib

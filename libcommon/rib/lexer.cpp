@@ -195,9 +195,8 @@ bool Lexer::fill(size_t want) {
     try {
       n = source_.read(buf_.data() + end_, buf_.size() - end_);
     } catch (const base::StreamError& e) {
-      base::SourceLoc loc{file_,    line_, static_cast<uint32_t>(offset() - line_start_ + 1),
-                          offset(), false, included_from_};
-      diag_.report(base::Severity::severe, base::ErrorCode::badfile, loc, e.what());
+      // Reported once the bytes read before the failure are used up (report_stream_error).
+      stream_error_ = e.what();
       eof_ = true;
       break;
     }
@@ -206,6 +205,14 @@ bool Lexer::fill(size_t want) {
     end_ += n;
   }
   return end_ - pos_ >= want;
+}
+
+void Lexer::report_stream_error() {
+  if (stream_error_.empty()) return;
+  base::SourceLoc loc{file_,    line_, static_cast<uint32_t>(offset() - line_start_ + 1),
+                      offset(), false, included_from_};
+  diag_.report(base::Severity::severe, base::ErrorCode::badfile, loc, stream_error_);
+  stream_error_.clear();
 }
 
 base::SourceLoc Lexer::location(const Token& t) const {
@@ -236,6 +243,7 @@ bool Lexer::next(Token& t) {
       t.line = line_;
       t.column = static_cast<uint32_t>(offset() - line_start_ + 1);
       t.offset = offset();
+      report_stream_error();
       return false;
     }
     const uint8_t* p = buf_.data() + pos_;
@@ -283,9 +291,10 @@ bool Lexer::lex_number(Token& t) {
   int64_t integer = 0;
   double real = 0;
   NumberScan scan = scan_number(p, e, &integer, &real);
-  if (static_cast<size_t>(p - start) >= kMaxWord && p == e) {
+  if (static_cast<size_t>(p - start) >= kMaxWord) {
+    // Refused whatever the read size, so chunking cannot change the verdict.
     pos_ = static_cast<size_t>(p - buf_.data());
-    while (peek() >= 0 && is_digit(static_cast<uint8_t>(peek()))) ++pos_;
+    for (int c; (c = peek()) >= 0 && (is_digit(static_cast<uint8_t>(c)) || c == '.');) ++pos_;
     return error(t, "number longer than " + std::to_string(kMaxWord) + " characters");
   }
   pos_ = static_cast<size_t>(p - buf_.data());
@@ -377,7 +386,8 @@ size_t Lexer::read_floats(std::vector<float>& out, size_t limit) {
       double real;
       NumberScan scan = scan_number(q, e, &integer, &real);
       // Errors and numbers that might go on past the buffer take the token path.
-      if (scan == NumberScan::malformed || scan == NumberScan::bad_exponent || (q == e && !eof_))
+      if (scan == NumberScan::malformed || scan == NumberScan::bad_exponent || (q == e && !eof_) ||
+          static_cast<size_t>(q - p) >= kMaxWord)
         return false;
       out.push_back(scan == NumberScan::integer ? static_cast<float>(integer)
                                                 : static_cast<float>(real));
@@ -421,7 +431,7 @@ size_t Lexer::read_ints(std::vector<int32_t>& out, size_t limit) {
       double real;
       NumberScan scan = scan_number(q, e, &integer, &real);
       if (scan != NumberScan::integer || (q == e && !eof_) || integer < INT32_MIN ||
-          integer > INT32_MAX)
+          integer > INT32_MAX || static_cast<size_t>(q - p) >= kMaxWord)
         return false;  // reals, errors and out-of-range values take the token path
       out.push_back(static_cast<int32_t>(integer));
       p = q;
@@ -439,7 +449,7 @@ bool Lexer::lex_name(Token& t) {
   while (p < e && is_name_byte(*p)) ++p;
   t.text.assign(reinterpret_cast<const char*>(start), static_cast<size_t>(p - start));
   pos_ = static_cast<size_t>(p - buf_.data());
-  if (t.text.size() >= kMaxWord && p == e) {
+  if (t.text.size() >= kMaxWord) {
     while (peek() >= 0 && is_name_byte(static_cast<uint8_t>(peek()))) ++pos_;
     t.text.resize(32);
     return error(t, "request name \"" + t.text + "...\" is too long");
@@ -678,6 +688,7 @@ bool Lexer::read_definition_string(std::string& out, Token& t) {
 bool Lexer::lex_binary(Token& t, uint8_t lead) {
   auto truncated = [&](const char* what) {
     report(t, std::string("truncated ") + what + " at end of input", base::Severity::severe);
+    report_stream_error();
     stopped_ = true;
     t.kind = TokenKind::error;
     return true;

@@ -84,6 +84,7 @@ class Lexer {
   }
   uint64_t offset() const { return base_offset_ + pos_; }
   void report(const Token& at, std::string message, base::Severity s = base::Severity::error);
+  void report_stream_error();
   bool error(Token& t, std::string message);
 
   bool lex_number(Token& t);
@@ -112,6 +113,7 @@ class Lexer {
   bool eof_ = false;
   bool last_read_filled_ = false;
   bool stopped_ = false;
+  std::string stream_error_;  // a read failure not reported yet
 
   uint32_t line_ = 1;
   uint64_t line_start_ = 0;  // offset of the first byte of the current line

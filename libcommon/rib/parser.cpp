@@ -95,6 +95,20 @@ bool Parser::next() {
       comments_.push_back({tok_.kind == TokenKind::hint, tok_.text, lexer_.location(tok_)});
       continue;
     }
+    if (tok_.kind == TokenKind::string) {
+      // Defined strings can be referenced again and again for two bytes each: bound what one
+      // request may hold, whatever the encoding.
+      string_bytes_ += tok_.text.size();
+      if (string_bytes_ > options_.max_request_string_bytes) {
+        if (!string_budget_reported_)
+          diag_.error(base::ErrorCode::limit, lexer_.location(tok_),
+                      std::string(call_.name()) + ": strings of one request exceed " +
+                          std::to_string(options_.max_request_string_bytes) + " bytes");
+        string_budget_reported_ = true;
+        tok_.text.clear();
+        tok_.kind = TokenKind::error;
+      }
+    }
     return tok_.kind != TokenKind::end;
   }
 }
@@ -115,6 +129,7 @@ void Parser::error(base::ErrorCode code, const std::string& message) {
 }
 
 void Parser::error_at_token(base::ErrorCode code, const std::string& message) {
+  if (tok_.kind == TokenKind::error) return;  // the lexer has said what is wrong
   diag_.error(code, lexer_.location(tok_), std::string(call_.name()) + ": " + message);
 }
 
@@ -199,11 +214,15 @@ bool Parser::parse_request() {
   call_.loc = lexer_.location(tok_);
   recycle();
   values_ = 0;
+  string_bytes_ = 0;
+  string_budget_reported_ = false;
   const RequestInfo& info = call_.info();
   next();
   for (size_t a = 0; a < info.args.size(); ++a) {
     const ArgSpec& spec = info.args[a];
-    if (a >= info.required_args) {
+    // An optional tail is all there or not at all: once its first part is read, the rest is
+    // required (SubdivisionMesh's four tag arrays, DepthOfField's three numbers).
+    if (a == info.required_args) {
       // Optional tail: absent at a request boundary, or where the parameter list starts.
       if (at_request_boundary()) break;
       bool takes_string = spec.kind == ArgSpecKind::string || spec.kind == ArgSpecKind::handle;
@@ -226,6 +245,12 @@ bool Parser::parse_number_array(std::vector<float>& out) {
   out.clear();
   if (tok_.kind == TokenKind::float_array) {
     values_ += tok_.floats.size();
+    if (values_ > options_.max_request_values) {
+      error_at_token(
+          base::ErrorCode::limit,
+          "more than " + std::to_string(options_.max_request_values) + " values in one request");
+      return false;
+    }
     out.swap(tok_.floats);
     next();
     return true;
@@ -526,7 +551,7 @@ bool Parser::parse_value(Param& p) {
       if (tok_.kind == TokenKind::float_array) {
         // Binary writers may encode integer parameters as floats; accept integral values.
         for (float f : tok_.floats) {
-          if (std::nearbyint(f) != f) {
+          if (std::nearbyint(f) != f || !(std::fabs(f) < 2147483648.0f)) {
             error_at_token(base::ErrorCode::syntax,
                            "\"" + p.token + "\" takes integers, found " + std::to_string(f));
             return false;
@@ -627,6 +652,10 @@ bool Parser::parse_params() {
           }
         } else {
           while (is_number(tok_)) {
+            if (++values_ > options_.max_request_values) {
+              error_at_token(base::ErrorCode::limit, "too many values in one request");
+              return false;
+            }
             p.floats.push_back(number_value(tok_));
             next();
           }
@@ -708,7 +737,10 @@ bool Parser::check_counts() {
         continue;  // unknown for this primitive: no check
       }
     }
-    int64_t expected = per * p.decl.components(ncolor) * p.decl.array_size;
+    int64_t expected;
+    if (__builtin_mul_overflow(per, int64_t{p.decl.components(ncolor)} * p.decl.array_size,
+                               &expected))
+      expected = INT64_MAX;  // no file holds that many values: reported as a mismatch
     int64_t got = static_cast<int64_t>(p.value_count());
     bool ok = got == expected;
     if (!counts && !ok && p.decl.storage != StorageClass::constant &&
@@ -744,31 +776,46 @@ bool Parser::apply_declare() {
 
 void Parser::update_state() {
   auto& scopes = state_.scopes;
+  auto open = [&](BlockKind kind) {
+    ParseState::Scope inner = scopes.back();
+    inner.opened_by = kind;
+    if (kind == BlockKind::frame) inner.in_frame = true;
+    if (kind == BlockKind::world) inner.in_world = true;
+    // A whole scene: the default basis holds unless one was set.
+    if (kind == BlockKind::frame || kind == BlockKind::world) {
+      scopes.back().steps.known = true;
+      inner.steps.known = true;
+    }
+    scopes.push_back(inner);
+  };
+  auto close = [&](BlockKind kind) {
+    if (scopes.size() > 1 && scopes.back().opened_by == kind) scopes.pop_back();
+  };
   switch (call_.id) {
     case RequestId::Basis:
       scopes.back().steps = {call_.args[1].i, call_.args[3].i, true};
       break;
     case RequestId::ColorSamples:
-      scopes.back().ncolor = static_cast<uint32_t>(call_.args[0].floats.size() / 3);
+      if (!scopes.back().in_world)  // an option: refused inside a world
+        scopes.back().ncolor = static_cast<uint32_t>(call_.args[0].floats.size() / 3);
       break;
     case RequestId::WorldBegin:
-      // A complete scene: the default basis holds unless one was set.
-      scopes.back().steps.known = true;
-      scopes.push_back(scopes.back());
+      if (!scopes.back().in_world) open(BlockKind::world);
       break;
     case RequestId::FrameBegin:
-      scopes.back().steps.known = true;
-      scopes.push_back(scopes.back());
+      if (!scopes.back().in_frame && !scopes.back().in_world) open(BlockKind::frame);
       break;
     case RequestId::AttributeBegin:
-      scopes.push_back(scopes.back());
+      open(BlockKind::attribute);
       break;
     case RequestId::AttributeEnd:
-    case RequestId::WorldEnd:
-    case RequestId::FrameEnd:
-      if (scopes.size() > 1) scopes.pop_back();
+      close(BlockKind::attribute);
       break;
-    case RequestId::Declare:
+    case RequestId::WorldEnd:
+      close(BlockKind::world);
+      break;
+    case RequestId::FrameEnd:
+      close(BlockKind::frame);
       break;
     default:
       break;

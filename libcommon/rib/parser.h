@@ -22,15 +22,22 @@ struct ParserOptions {
   bool lenient_integers = false;
   // Largest total number of values one request may carry, across all its arrays.
   size_t max_request_values = size_t{1} << 29;
+  // Largest total size of the strings of one request.
+  size_t max_request_string_bytes = size_t{64} << 20;
 };
 
 // Attribute-like state the parser itself needs for value-count checks: the Basis steps and the
 // number of colour components. Kept per stream, with AttributeBegin/End (and World, Frame)
-// saving and restoring the steps.
+// saving and restoring the steps. Requests that a scope check would refuse (a crossed ...End,
+// ColorSamples inside a world, a nested WorldBegin) leave it unchanged, so the checks of what
+// follows match what a renderer sees.
 struct ParseState {
   struct Scope {
     BasisSteps steps{3, 3, false};  // unknown in an archive fragment until Basis or WorldBegin
     uint32_t ncolor = 3;
+    BlockKind opened_by = BlockKind::none;  // only the matching ...End pops this scope
+    bool in_frame = false;
+    bool in_world = false;
   };
   std::vector<Scope> scopes{Scope{}};
 };
@@ -74,7 +81,6 @@ class Parser {
   ParseState state_;
 
   Token tok_;
-  bool have_token_ = false;
   void recycle();
   Arg take_arg();
   Param take_param();
@@ -83,6 +89,8 @@ class Parser {
   std::vector<Arg> arg_pool_;
   std::vector<Param> param_pool_;
   size_t values_ = 0;  // values in call_ so far
+  size_t string_bytes_ = 0;
+  bool string_budget_reported_ = false;
   struct PendingComment {
     bool hint;
     std::string text;

@@ -106,27 +106,37 @@ bool ScopeValidator::check_handle(const rib::Call& call) {
 }
 
 Scope ScopeStack::current() const {
-  for (auto it = blocks_.rbegin(); it != blocks_.rend(); ++it) {
-    switch (it->kind) {
-      case rib::BlockKind::motion:
-        return Scope::motion;
-      case rib::BlockKind::object:
-        return Scope::object;
-      case rib::BlockKind::solid:
-        return Scope::solid;
-      case rib::BlockKind::world:
-        return Scope::world;
-      case rib::BlockKind::frame:
-        return Scope::frame;
-      // An inline archive records requests for later: its contents are checked where it is
-      // read, so anything goes inside it.
-      case rib::BlockKind::archive:
-        return Scope::unknown;
-      default:
-        break;
-    }
-  }
+  if (!blocks_.empty()) return blocks_.back().scope;
   return fragment_ ? Scope::unknown : Scope::top;
+}
+
+void ScopeStack::push(rib::BlockKind kind, const base::SourceLoc& loc) {
+  Scope inside = current();
+  switch (kind) {
+    case rib::BlockKind::motion:
+      inside = Scope::motion;
+      break;
+    case rib::BlockKind::object:
+      inside = Scope::object;
+      break;
+    case rib::BlockKind::solid:
+      inside = Scope::solid;
+      break;
+    case rib::BlockKind::world:
+      inside = Scope::world;
+      break;
+    case rib::BlockKind::frame:
+      inside = Scope::frame;
+      break;
+    // An inline archive records requests for later: its contents are checked where it is
+    // read, so anything goes inside it.
+    case rib::BlockKind::archive:
+      inside = Scope::unknown;
+      break;
+    default:
+      break;  // attribute, transform, resource and conditional blocks keep the scope
+  }
+  blocks_.push_back({kind, loc, inside});
 }
 
 void ScopeValidator::request(const rib::Call& call) {

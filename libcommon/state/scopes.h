@@ -29,7 +29,7 @@ class ScopeStack {
   }
   const base::SourceLoc& innermost_location() const { return blocks_.back().loc; }
 
-  void push(rib::BlockKind kind, const base::SourceLoc& loc) { blocks_.push_back({kind, loc}); }
+  void push(rib::BlockKind kind, const base::SourceLoc& loc);
   // A fragment whose outer level holds an option (or a frame) is a scene header after all: its
   // outer level is then known to be the top level.
   void outer_is_top() { fragment_ = false; }
@@ -39,6 +39,7 @@ class ScopeStack {
   struct Block {
     rib::BlockKind kind;
     base::SourceLoc loc;
+    Scope scope;  // the scope inside this block, fixed when it opens: checks stay O(1)
   };
   bool fragment_;
   std::vector<Block> blocks_;

@@ -1,14 +1,18 @@
 // libFuzzer target for the RIB reader: the input bytes go through decompress_if_gzip, the Lexer
 // and the Parser into a ScopeValidator and a Writer, as ribcat does. The sanitizers (ASan, UBSan)
 // catch memory and undefined-behaviour errors; three oracles catch wrong results:
-//   1. chunking: the same bytes delivered a few bytes per read give the same output and the same
-//      diagnostics (rib.md 11.3), for non-gzip input;
+//   1. chunking: the same bytes delivered one byte per read give the same output and the same
+//      diagnostics as one read of everything (rib.md 11.3), for non-gzip input;
 //   2. round trip: input read without any error is written, and the output reads back without
 //      error and writes identically (the writer's output is valid RIB and a fixed point);
-//   3. every diagnostic names the input file.
+//   3. every diagnostic names the input file, and counted errors come with a message.
 // The last input byte also picks the configuration (so seed files stay plain RIB):
 //   bit 0 binary output, bit 1 lenient integers, bit 2 strict scopes (not a fragment),
-//   bit 3 small lexer/parser limits, bit 4 byte 0377 ends the input, bits 5-7 the chunk size.
+//   bit 3 small lexer/parser limits, bit 4 byte 0377 ends the input, bits 5-7 how the bytes are
+//   delivered: 0 in one read, 1-6 at most 1, 2, 3, 7, 16 or 511 bytes per read, 7 both in one
+//   read and one byte per read, compared (oracle 1).
+// Each Lexer allocates a 1 MiB buffer, which under ASan costs page faults every time, so an
+// input is read once (plus once for oracle 1 or 2 when they apply) to keep executions fast.
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -133,18 +137,21 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   config.small_limits = control & 8;
   config.end_at_ff = control & 16;
 
+  static constexpr size_t kChunks[] = {0, 1, 2, 3, 7, 16, 511, 0};
+  unsigned delivery = (control >> 5) & 7;
+  config.chunk = kChunks[delivery];
   Result whole = run(bytes, config);
 
   // Oracle 1: chunk boundaries do not matter (gzip excluded: zlib's output granularity differs).
   bool gzip = size >= 2 && data[0] == 0x1f && data[1] == 0x8b;
-  if (!gzip) {
+  if (delivery == 7 && !gzip) {
     Config chunked = config;
-    chunked.chunk = 1 + ((control >> 5) & 7) * 3;
+    chunked.chunk = 1;
     Result pieces = run(bytes, chunked);
     if (pieces.output != whole.output || pieces.messages != whole.messages) {
       dump("whole input", whole);
-      dump("chunked input", pieces);
-      std::fprintf(stderr, "chunk size %zu changes the result\n", chunked.chunk);
+      dump("one byte per read", pieces);
+      std::fprintf(stderr, "reading one byte at a time changes the result\n");
       std::abort();
     }
   }
@@ -154,6 +161,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     Config again = config;
     again.small_limits = false;  // limits refuse input; the output may legitimately exceed them
     again.end_at_ff = false;     // binary output may contain the byte 0377 in payloads
+    again.chunk = 0;
     Result second = run(whole.output, again);
     if (second.errors != 0 || second.output != whole.output) {
       dump("first pass", whole);
