@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   CLI::App cli{
       "ribcat - read RIB (ASCII, binary or gzip, detected per input) and write it again.\n"
       "Several inputs are concatenated into one stream; no input or \"-\" reads stdin.\n"
-      "ReadArchive is passed through untouched (ribfilter --expand expands it).\n"
+      "ReadArchive is passed through untouched, comments and ## hints are kept.\n"
       "Errors are reported as file:line:column and the request is skipped; exit status 1\n"
       "if anything was an error, 2 for a usage error.\n"
       "Environment: RIFORMAT=ascii|binary and RICOMPRESSION=gzip set the defaults.",
