@@ -1,5 +1,6 @@
 #include "rib/parser.h"
 
+#include <charconv>
 #include <cmath>
 #include <limits>
 
@@ -11,8 +12,10 @@ std::string describe(const Token& t) {
     case TokenKind::integer:
       return "integer " + std::to_string(t.integer);
     case TokenKind::real: {
-      std::string s = std::to_string(t.real);
-      return "number " + s;
+      char text[32];
+      auto [end, ec] = std::to_chars(text, text + sizeof text, t.real);
+      (void)ec;
+      return "number " + std::string(text, end);
     }
     case TokenKind::string: {
       std::string s = t.text.size() > 40 ? t.text.substr(0, 40) + "..." : t.text;
@@ -630,17 +633,11 @@ bool Parser::parse_params() {
       std::string token = tok_.text;
       base::SourceLoc at = lexer_.location(tok_);
       next();
-      Declaration inferred;
-      inferred.name = token;
-      bool strings = tok_.kind == TokenKind::string;
-      if (tok_.kind == TokenKind::array_begin) {
-        // Look no further than the brackets: the writer re-reads either form the same way.
-        strings = false;
-      }
-      inferred.type = strings ? ParamType::string : ParamType::float_;
       Param p = take_param();
       p.token = token;
-      p.decl = inferred;
+      p.decl = Declaration{};
+      p.decl.name = token;
+      p.decl.type = tok_.kind == TokenKind::string ? ParamType::string : ParamType::float_;
       if (tok_.kind == TokenKind::array_begin) {
         // An array of strings or numbers: decide from its first element.
         next();
