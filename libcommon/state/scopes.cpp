@@ -91,7 +91,7 @@ bool ScopeValidator::check_handle(const rib::Call& call) {
       return true;
     case rib::RequestId::Illuminate:
     case rib::RequestId::ObjectInstance: {
-      if (fragment_) return true;
+      if (stack_.fragment()) return true;
       bool light = call.id == rib::RequestId::Illuminate;
       const std::string key = handle_key(call.args[0]);
       if ((light ? lights_ : objects_).count(key)) return true;

@@ -33,6 +33,7 @@ class ScopeStack {
   // A fragment whose outer level holds an option (or a frame) is a scene header after all: its
   // outer level is then known to be the top level.
   void outer_is_top() { fragment_ = false; }
+  bool fragment() const { return fragment_; }
   void pop() { blocks_.pop_back(); }
 
  private:
@@ -47,12 +48,13 @@ class ScopeStack {
 
 // A filter that reports nesting and scope errors and drops the offending request (a stray or
 // crossed ...End, an option inside a world, geometry outside one), passing everything else on.
-// Outside fragment mode it also checks that Illuminate and ObjectInstance name a light or object
-// defined earlier (RIE_BADHANDLE); a fragment's handles may come from the file that reads it.
+// Outside fragment mode (or once a fragment shows itself to be a scene header) it also checks
+// that Illuminate and ObjectInstance name a light or object defined earlier (RIE_BADHANDLE); a
+// fragment's handles may come from the file that reads it.
 class ScopeValidator final : public rib::ForwardingHandler {
  public:
   ScopeValidator(rib::Handler& next, base::Diagnostics& diagnostics, bool fragment)
-      : ForwardingHandler(next), diag_(diagnostics), stack_(fragment), fragment_(fragment) {}
+      : ForwardingHandler(next), diag_(diagnostics), stack_(fragment) {}
 
   void request(const rib::Call& call) override;
   // Call at the end of the stream: warns about blocks left open.
@@ -65,7 +67,6 @@ class ScopeValidator final : public rib::ForwardingHandler {
 
   base::Diagnostics& diag_;
   ScopeStack stack_;
-  bool fragment_;
   std::unordered_set<std::string> lights_;
   std::unordered_set<std::string> objects_;
 };

@@ -112,6 +112,9 @@ TEST(Scopes, A34UnknownLightHandle) {
   EXPECT_TRUE(objects.has(base::ErrorCode::badhandle));
   Result fragment = validate("Illuminate 7 1\n", true);
   EXPECT_EQ(fragment.errors(), 0u);
+  // A fragment that turns out to be a scene header is checked like a whole scene.
+  Result header = validate("Format 10 10 1\nWorldBegin\nIlluminate 7 1\nWorldEnd\n", true);
+  EXPECT_TRUE(header.has(base::ErrorCode::badhandle));
 }
 
 TEST(Scopes, TheBooksCrossedBlocksScene) {
