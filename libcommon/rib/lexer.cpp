@@ -31,12 +31,12 @@ uint32_t load_be32(const uint8_t* p) {
   return (uint32_t{p[0]} << 24) | (uint32_t{p[1]} << 16) | (uint32_t{p[2]} << 8) | p[3];
 }
 
-// Big-endian two's complement of 1 to 4 bytes (rib.md 3.3: signed).
-int64_t decode_signed(const uint8_t* b, size_t n) {
+// Big-endian two's complement of 1 to 4 bytes (rib.md 3.3: signed), or plain unsigned.
+int64_t decode_signed(const uint8_t* b, size_t n, bool as_unsigned = false) {
   uint64_t u = 0;
   for (size_t i = 0; i < n; ++i) u = (u << 8) | b[i];
   int64_t s = static_cast<int64_t>(u);
-  if (b[0] & 0x80) s -= int64_t{1} << (8 * n);
+  if ((b[0] & 0x80) && !as_unsigned) s -= int64_t{1} << (8 * n);
   return s;
 }
 
@@ -398,7 +398,7 @@ size_t Lexer::read_floats(std::vector<float>& out, size_t limit) {
       size_t n = (c & 3u) + 1;
       if (static_cast<size_t>(e - p) < n + 1) return false;
       unsigned d = (c >> 2) & 3u;
-      int64_t v = decode_signed(p + 1, n);
+      int64_t v = decode_signed(p + 1, n, limits_.unsigned_binary_numbers);
       out.push_back(d == 0 ? static_cast<float>(v)
                            : static_cast<float>(static_cast<double>(v) /
                                                 static_cast<double>(uint64_t{1} << (8 * d))));
@@ -421,7 +421,9 @@ size_t Lexer::read_ints(std::vector<int32_t>& out, size_t limit) {
     if (c >= 0x80 && c <= 0x83) {
       size_t n = (c & 3u) + 1;
       if (static_cast<size_t>(e - p) < n + 1) return false;
-      out.push_back(static_cast<int32_t>(decode_signed(p + 1, n)));
+      int64_t v = decode_signed(p + 1, n, limits_.unsigned_binary_numbers);
+      if (v > INT32_MAX) return false;  // an unsigned 4-byte value: the token path reports it
+      out.push_back(static_cast<int32_t>(v));
       p += n + 1;
       return true;
     }
@@ -699,7 +701,7 @@ bool Lexer::lex_binary(Token& t, uint8_t lead) {
     size_t n = (lead & 3u) + 1;
     unsigned d = (lead >> 2) & 3u;
     if (!fill(n)) return truncated("binary number");
-    int64_t s = decode_signed(buf_.data() + pos_, n);
+    int64_t s = decode_signed(buf_.data() + pos_, n, limits_.unsigned_binary_numbers);
     pos_ += n;
     if (d == 0) {
       t.kind = TokenKind::integer;

@@ -52,6 +52,9 @@ struct LexerLimits {
   size_t max_array_elements = size_t{1} << 28;  // binary float arrays
   size_t max_comment_bytes = size_t{1} << 16;   // longer comments are truncated
   bool end_at_ff = false;  // byte 0377 ends the input (RunProgram output) instead of an error
+  // Aqsis 1.8 compatibility: binary integers and fixed-point numbers read as unsigned (80 FF is
+  // 255, not -1; rib.md 3.3). Off by default: the specification's reading is signed.
+  bool unsigned_binary_numbers = false;
 };
 
 class Lexer {

@@ -833,7 +833,7 @@ bool parse_files(const std::vector<std::string>& paths, Handler& handler,
                          base::SourceLoc{path, 0, 0, 0, false, nullptr}, e.what());
       continue;
     }
-    Lexer lexer(*source, diagnostics);
+    Lexer lexer(*source, diagnostics, options.lexer);
     Parser parser(lexer, handler, declarations, diagnostics, options);
     parser.set_state(state);
     parser.parse();
@@ -850,7 +850,7 @@ bool parse_file(const std::string& path, Handler& handler, Declarations& declara
 bool parse_string(std::string bytes, Handler& handler, Declarations& declarations,
                   base::Diagnostics& diagnostics, const std::string& name, ParserOptions options) {
   auto source = base::decompress_if_gzip(base::open_memory(std::move(bytes), name));
-  Lexer lexer(*source, diagnostics);
+  Lexer lexer(*source, diagnostics, options.lexer);
   Parser parser(lexer, handler, declarations, diagnostics, options);
   return parser.parse();
 }

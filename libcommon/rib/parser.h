@@ -22,6 +22,8 @@ struct ParserOptions {
   bool lenient_integers = false;
   // Largest total number of values one request may carry, across all its arrays.
   size_t max_request_values = size_t{1} << 29;
+  // What each input's lexer accepts (parse_files, parse_string).
+  LexerLimits lexer;
   // Largest total size of the strings of one request.
   size_t max_request_string_bytes = size_t{64} << 20;
 };

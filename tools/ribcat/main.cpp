@@ -37,6 +37,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 16));
   cli.add_flag("--lenient", lenient,
                "accept reals with an integral value in integer slots (with a warning)");
+  bool aqsis = false;
+  cli.add_flag("--aqsis-unsigned", aqsis,
+               "read binary integers as unsigned, as Aqsis 1.8 wrote and read them "
+               "(80 FF is 255, not -1)");
   cli.add_flag("--strict-scopes", strict,
                "check scopes as for a complete scene (default: inputs may be archive fragments)");
   cli.add_option("files", inputs, "RIB files (default: stdin)");
@@ -62,6 +66,7 @@ int main(int argc, char** argv) {
     rib::Declarations declarations;
     rib::ParserOptions parser_options;
     parser_options.lenient_integers = lenient;
+    parser_options.lexer.unsigned_binary_numbers = aqsis;
     rib::parse_files(inputs, validator, declarations, diagnostics, parser_options);
     validator.finish(base::SourceLoc{inputs.back(), 0, 0, 0, false, nullptr});
     writer.flush();
