@@ -37,8 +37,8 @@ void blur(const std::vector<double>& in, std::vector<double>& out, int width, in
         const int sy = horizontal ? y : y + k;
         if (sx < 0 || sx >= width || sy < 0 || sy >= height) continue;
         const double w = taps[static_cast<size_t>(k + kRadius)];
-        sum += w * in[static_cast<size_t>(sy) * static_cast<size_t>(width) +
-                      static_cast<size_t>(sx)];
+        sum +=
+            w * in[static_cast<size_t>(sy) * static_cast<size_t>(width) + static_cast<size_t>(sx)];
         weight += w;
       }
       out[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)] =

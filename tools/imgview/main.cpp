@@ -1,0 +1,160 @@
+// imgview: compare images (diff), show what files hold (info) and make contact sheets (--montage).
+#include <cmath>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "app/cli.h"
+#include "image/diff.h"
+#include "image/image.h"
+#include "image/info.h"
+#include "image/montage.h"
+#include "image/report.h"
+#include "image/ssim.h"
+
+namespace {
+
+// Writes `img` as 8-bit; a failure is a file error (exit 2), reported here.
+bool write_8bit(const std::string& path, const image::Image& img) {
+  try {
+    image::write(path, img, {image::PixelType::uint8, {}});
+    return true;
+  } catch (const image::ImageError& e) {
+    std::cerr << "imgview: " << e.what() << "\n";
+    return false;
+  }
+}
+
+struct DiffArgs {
+  std::string a, b, out;
+  image::DiffOptions options;
+  bool json = false;
+};
+
+int run_diff(const DiffArgs& args) {
+  image::Image a, b;
+  try {
+    a = image::read(args.a);
+    b = image::read(args.b);
+  } catch (const image::ImageError& e) {
+    if (args.json) {
+      image::DiffResult r;
+      r.error = e.what();
+      std::cout << image::to_json(r, NAN, args.a, args.b) << "\n";
+    }
+    std::cerr << "imgview: " << e.what() << "\n";
+    return app::kUsage;
+  }
+  const image::DiffResult result = image::diff(a, b, args.options);
+  if (result.verdict == image::Verdict::error) {
+    if (args.json) std::cout << image::to_json(result, NAN, args.a, args.b) << "\n";
+    std::cerr << "imgview: " << args.a << " vs " << args.b << ": " << result.error << "\n";
+    return app::kUsage;
+  }
+  const double similarity = image::ssim(a, b);
+  if (args.json) {
+    std::cout << image::to_json(result, similarity, args.a, args.b) << "\n";
+  } else {
+    std::cout << "Comparing " << args.a << " and " << args.b << "\n"
+              << image::diff_report(result, similarity);
+  }
+  if (!args.out.empty()) {
+    if (!write_8bit(args.out, image::heat_map(a, b))) return app::kUsage;
+    if (!args.json)
+      std::cout << "  heat map " << args.out << " (white = " << image::max_finite_difference(a, b)
+                << ")\n";
+  }
+  return result.ok() ? app::kOk : app::kDataError;
+}
+
+int run_info(const std::vector<std::string>& files) {
+  int status = app::kOk;
+  for (const auto& file : files) {
+    try {
+      std::cout << image::to_string(image::read_info(file));
+    } catch (const image::ImageError& e) {
+      std::cerr << "imgview: " << e.what() << "\n";
+      status = app::kUsage;
+    }
+  }
+  return status;
+}
+
+int run_montage(const std::string& out, const std::vector<std::string>& files, int height) {
+  std::vector<image::Image> images;
+  try {
+    for (const auto& file : files) images.push_back(image::read(file));
+  } catch (const image::ImageError& e) {
+    std::cerr << "imgview: " << e.what() << "\n";
+    return app::kUsage;
+  }
+  image::MontageOptions options;
+  options.height = height;
+  const image::MontageResult sheet = image::montage(images, files, options);
+  if (!sheet.note.empty()) std::cerr << "imgview: note: " << sheet.note << "\n";
+  return write_8bit(out, sheet.image) ? app::kOk : app::kUsage;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{
+      "imgview - compare images, show what image files hold, make contact sheets.\n"
+      "  imgview diff A B [options]    metrics, verdict and exit status like OpenImageIO's idiff\n"
+      "  imgview info FILE...          size, channels, data type, tiles, mip levels, metadata\n"
+      "  imgview --montage OUT FILE... a labelled contact sheet of the images side by side\n"
+      "Exit status: 0 ok (diff: match or warn), 1 the images differ (diff: fail),\n"
+      "2 usage or file error (missing file, different size or channel count).",
+      "imgview"};
+  cli.require_subcommand(0, 1);
+
+  DiffArgs d;
+  auto* diff = cli.add_subcommand("diff", "compare two images (any format OpenImageIO reads)");
+  diff->add_option("a", d.a, "first image (e.g. the render)")->required();
+  diff->add_option("b", d.b, "second image (e.g. the golden image)")->required();
+  diff->add_option("--fail", d.options.fail,
+                   "a pixel fails when any channel differs by more than this (default 1e-6)");
+  diff->add_option("--warn", d.options.warn,
+                   "a pixel warns when any channel differs by more than this (default 1e-6)");
+  diff->add_option("--fail-percent", d.options.fail_percent,
+                   "percentage of pixels allowed over --fail (default 0)")
+      ->check(CLI::Range(0.0, 100.0));
+  diff->add_option("--warn-percent", d.options.warn_percent,
+                   "percentage of pixels allowed over --warn (default 0)")
+      ->check(CLI::Range(0.0, 100.0));
+  diff->add_option("--hard-fail", d.options.hard_fail,
+                   "fail if any single difference exceeds this, whatever --fail-percent allows");
+  diff->add_option("--out,-o", d.out,
+                   "write a heat map of the per-pixel maximum difference over the channels: "
+                   "black (0), red, yellow, white (the largest difference in the images)");
+  diff->add_flag("--json", d.json, "print the metrics as one JSON object");
+
+  std::vector<std::string> info_files;
+  auto* info = cli.add_subcommand("info", "describe image files without reading their pixels");
+  info->add_option("files", info_files, "image files")->required();
+
+  std::string montage_out;
+  std::vector<std::string> montage_files;
+  int montage_height = 256;
+  cli.add_option("--montage", montage_out,
+                 "write a contact sheet of FILE... to this file: the images side by side, scaled "
+                 "to a common height, the file name under each (when a font is available)");
+  cli.add_option("--montage-height", montage_height, "image height in the contact sheet")
+      ->check(CLI::Range(8, 8192));
+  cli.add_option("files", montage_files, "images for --montage");
+
+  return app::run(cli, argc, argv, [&] {
+    if (*diff) return run_diff(d);
+    if (*info) return run_info(info_files);
+    if (!montage_out.empty()) {
+      if (montage_files.empty()) {
+        std::cerr << "imgview: --montage needs at least one image\n";
+        return int{app::kUsage};
+      }
+      return run_montage(montage_out, montage_files, montage_height);
+    }
+    std::cerr << "imgview: nothing to do (the viewer window is not implemented yet); "
+                 "use diff, info or --montage\nRun with --help for more information.\n";
+    return int{app::kUsage};
+  });
+}
