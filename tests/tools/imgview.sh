@@ -6,15 +6,7 @@ set -u
 bin=$(cd "$1" && pwd)
 src=$(cd "$2" && pwd)
 imgview=$bin/imgview
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-pass=0
-fail=0
-check() {  # check NAME COMMAND...: the command must succeed
-  local name=$1
-  shift
-  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $name"; fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/check.bash"
 skip() { echo "SKIP: $1"; }
 
 "$imgview" --help >"$tmp/help" 2>&1
@@ -158,5 +150,4 @@ check "--montage writes three 32-pixel-high images side by side" grep -q "112 x 
 "$imgview" --montage "$tmp/sheet.png" grey.exr missing.exr >/dev/null 2>&1
 check "--montage with a missing file exits 2" test $? -eq 2
 
-echo "$pass passed, $fail failed"
-test "$fail" -eq 0
+summary

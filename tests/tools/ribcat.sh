@@ -5,15 +5,7 @@ set -u
 bin=$1
 src=$2
 ribcat=$bin/ribcat
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-pass=0
-fail=0
-check() {  # check NAME COMMAND...: the command must succeed
-  local name=$1
-  shift
-  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $name"; fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/check.bash"
 
 "$ribcat" --help >"$tmp/help" 2>&1
 check "--help exits 0" test $? -eq 0
@@ -63,5 +55,4 @@ check "both inputs are written" test "$(wc -l <"$tmp/out")" -eq 2
 "$ribcat" -o /dev/null "$scene"
 check "-o /dev/null writes to the device" test -c /dev/null
 
-echo "$pass passed, $fail failed"
-test "$fail" -eq 0
+summary

@@ -8,15 +8,7 @@ src=$(cd "$2" && pwd)
 ribfilter=$bin/ribfilter
 ribcat=$bin/ribcat
 data=$src/tests/data/filters
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-pass=0
-fail=0
-check() {  # check NAME COMMAND...: the command must succeed
-  local name=$1
-  shift
-  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $name"; fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/check.bash"
 
 "$ribfilter" --help >"$tmp/help" 2>&1
 check "--help exits 0" test $? -eq 0
@@ -109,5 +101,4 @@ check "gzip output has the gzip magic" test "$(head -c 2 "$tmp/out.rib.gz" | od 
 "$ribcat" "$tmp/out.rib.gz" >"$tmp/back.rib"
 check "binary gzip output reads back" cmp -s "$tmp/back.rib" "$tmp/hand.rib"
 
-echo "$pass passed, $fail failed"
-test "$fail" -eq 0
+summary
