@@ -116,37 +116,8 @@ struct Options {
   rib::ParserOptions parser;
 };
 
-// parse_string into ScopeValidator + Writer, like ribcat.
-inline Result parse(std::string bytes, const Options& options = {}) {
-  Result r;
-  r.name = options.name;
-  base::CollectingSink sink;
-  base::Diagnostics diagnostics(sink);
-  std::unique_ptr<base::ByteSink> out = base::memory_sink(r.output);
-  rib::WriterOptions writer_options;
-  writer_options.encoding = options.encoding;
-  {
-    rib::Writer writer(*out, writer_options);
-    Recorder recorder(writer);
-    recorder.keep_calls = options.keep_calls;
-    state::ScopeValidator validator(recorder, diagnostics, options.fragment);
-    rib::Declarations declarations;
-    rib::parse_string(std::move(bytes), validator, declarations, diagnostics, options.name,
-                      options.parser);
-    validator.finish(base::SourceLoc{options.name, 0, 0, 0, false, nullptr});
-    writer.flush();
-    r.names = std::move(recorder.names);
-    r.calls = std::move(recorder.calls);
-  }
-  out->finish();
-  r.errors = diagnostics.error_count();
-  r.warnings = diagnostics.warning_count();
-  r.messages = std::move(sink.messages);
-  return r;
-}
-
-// The same pipeline from any ByteSource (gzip detected), with chosen lexer limits: what
-// parse_string does, spelled out so tests can deliver bytes in pieces or lower the limits.
+// The ribcat pipeline (ScopeValidator + Writer) from any ByteSource (gzip detected), with chosen
+// lexer limits, so tests can deliver bytes in pieces or lower the limits.
 inline Result parse_source(std::unique_ptr<base::ByteSource> raw, const Options& options = {},
                            rib::LexerLimits limits = {}) {
   Result r;
@@ -176,6 +147,12 @@ inline Result parse_source(std::unique_ptr<base::ByteSource> raw, const Options&
   r.warnings = diagnostics.warning_count();
   r.messages = std::move(sink.messages);
   return r;
+}
+
+// The same on bytes in memory, as parse_string reads them.
+inline Result parse(std::string bytes, const Options& options = {}) {
+  return parse_source(base::open_memory(std::move(bytes), options.name), options,
+                      options.parser.lexer);
 }
 
 // Delivers its bytes at most `chunk` per read (1: one byte at a time).
