@@ -101,4 +101,12 @@ check "gzip output has the gzip magic" test "$(head -c 2 "$tmp/out.rib.gz" | od 
 "$ribcat" "$tmp/out.rib.gz" >"$tmp/back.rib"
 check "binary gzip output reads back" cmp -s "$tmp/back.rib" "$tmp/hand.rib"
 
+multi=$src/../shared/scenes/seed/31_multiframe_square.rib
+"$ribfilter" --frames 2 "$multi" >"$tmp/f2.rib" 2>"$tmp/err"
+check "--frames exits 0" test $? -eq 0
+check "--frames keeps the selected frame" grep -q "FrameBegin 2" "$tmp/f2.rib"
+check "--frames drops the others" test "$(grep -c FrameBegin "$tmp/f2.rib")" -eq 1
+"$ribfilter" --frames 1-x "$multi" >/dev/null 2>&1
+check "a bad --frames list exits 2" test $? -eq 2
+
 summary

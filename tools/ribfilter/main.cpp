@@ -2,6 +2,7 @@
 // main only wires them: files -> parser -> filters -> ScopeValidator -> Writer.
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
       "as file:line:column; exit status 1 if anything was an error, 2 for a usage error.",
       "ribfilter"};
   std::vector<std::string> inputs, include_dirs, remove;
+  std::string frames_text;
   std::string output = "-";
   bool ascii = false, binary = false, gzip = false, expand = false, expand_delayed = false;
   bool check = false, strip_comments = false, strip_hints = false, lenient = false;
@@ -35,6 +37,8 @@ int main(int argc, char** argv) {
                  "add DIR to the archive search path (the \"@\" of Option \"searchpath\"; "
                  "default: .)")
       ->allow_extra_args(false);
+  cli.add_option("--frames", frames_text,
+                 "keep only these frames (LIST: 1,3,5-9) and everything outside frame blocks");
   cli.add_flag("--check", check,
                "only validate (parser checks and scopes as for a complete scene); no output");
   cli.add_flag("--strip-comments", strip_comments, "drop comments (## hints are kept)");
@@ -56,12 +60,18 @@ int main(int argc, char** argv) {
   cli.get_option("--ascii")->excludes(cli.get_option("--binary"));
 
   std::vector<rib::RequestId> removed;
+  std::optional<rib::filters::FrameList> frames;
   cli.callback([&] {
     std::string all, bad;
     for (const std::string& r : remove) all += r + ",";
     auto ids = rib::filters::parse_request_list(all, &bad);
     if (!ids) throw CLI::ValidationError("--remove", "unknown request \"" + bad + "\"");
     removed = std::move(*ids);
+    if (!frames_text.empty()) {
+      auto list = rib::filters::parse_frame_list(frames_text, &bad);
+      if (!list) throw CLI::ValidationError("--frames", "bad frame list item \"" + bad + "\"");
+      frames = std::move(*list);
+    }
   });
 
   return app::run(cli, argc, argv, [&] {
@@ -96,6 +106,10 @@ int main(int argc, char** argv) {
     }
     if (!removed.empty()) {
       filters.push_back(std::make_unique<rib::filters::RequestRemover>(*head, removed));
+      head = filters.back().get();
+    }
+    if (frames) {
+      filters.push_back(std::make_unique<rib::filters::FrameSelector>(*head, *frames));
       head = filters.back().get();
     }
     rib::Declarations declarations;
