@@ -125,7 +125,7 @@ TEST(Gzip, DamageIsHandledTheSameWhateverTheReadSize) {
   std::string gz = gzip(spheres(50));
   gz[gz.size() - 8] = static_cast<char>(gz[gz.size() - 8] ^ 0xff);
   Result whole = parse(gz);
-  Result bytewise = robust::parse_source(std::make_unique<robust::ChunkedSource>(gz, 1));
+  Result bytewise = robust::parse_source(robust::chunked(gz, 1));
   expect_error(whole, "incorrect data check");
   expect_error(bytewise, "incorrect data check");
   EXPECT_EQ(whole.count("Sphere"), bytewise.count("Sphere"))

@@ -259,7 +259,7 @@ TEST(MalformedAscii, OverlongNumberAndNameAreRefused) {
   std::string bytes = cat(
       {"Translate ", std::string(5000, '7'), " 0 0\n", std::string(3000, 'X'), " 1\n", kSphere});
   Result whole = parse(bytes);
-  Result pieces = robust::parse_source(std::make_unique<robust::ChunkedSource>(bytes, 1));
+  Result pieces = robust::parse_source(robust::chunked(bytes, 1));
   EXPECT_EQ(robust::formatted(whole), robust::formatted(pieces))
       << "whole:\n"
       << whole.all_messages() << "one byte per read:\n"

@@ -21,6 +21,7 @@
 #include <string_view>
 #include <vector>
 
+#include "../rib/rib_test_util.h"
 #include "base/diagnostics.h"
 #include "base/stream.h"
 #include "rib/handler.h"
@@ -30,30 +31,8 @@
 
 namespace robust {
 
-// "CC 00 96 53" -> the four bytes (whitespace between pairs optional).
-inline std::string hex(std::string_view text) {
-  std::string out;
-  int high = -1;
-  for (char c : text) {
-    int v;
-    if (c >= '0' && c <= '9') {
-      v = c - '0';
-    } else if (c >= 'a' && c <= 'f') {
-      v = c - 'a' + 10;
-    } else if (c >= 'A' && c <= 'F') {
-      v = c - 'A' + 10;
-    } else {
-      continue;
-    }
-    if (high < 0) {
-      high = v;
-    } else {
-      out.push_back(static_cast<char>(high * 16 + v));
-      high = -1;
-    }
-  }
-  return out;
-}
+// Bytes from hex text and chunked delivery come from the RIB tests' helpers.
+using ribtest::hex;
 
 inline std::string cat(std::initializer_list<std::string_view> parts) {
   std::string out;
@@ -156,24 +135,11 @@ inline Result parse(std::string bytes, const Options& options = {}) {
 }
 
 // Delivers its bytes at most `chunk` per read (1: one byte at a time).
-class ChunkedSource final : public base::ByteSource {
- public:
-  ChunkedSource(std::string bytes, size_t chunk, std::string name = "bad.rib")
-      : bytes_(std::move(bytes)), chunk_(chunk), name_(std::move(name)) {}
-  size_t read(uint8_t* data, size_t size) override {
-    size_t n = std::min(std::min(size, chunk_), bytes_.size() - pos_);
-    std::memcpy(data, bytes_.data() + pos_, n);
-    pos_ += n;
-    return n;
-  }
-  const std::string& name() const override { return name_; }
-
- private:
-  std::string bytes_;
-  size_t chunk_;
-  std::string name_;
-  size_t pos_ = 0;
-};
+// Delivers `bytes` at most `chunk` bytes per read, under the name "bad.rib".
+inline std::unique_ptr<base::ByteSource> chunked(std::string bytes, size_t chunk) {
+  return std::make_unique<ribtest::ChunkedSource>(std::move(bytes), std::vector<size_t>{}, chunk,
+                                                  "bad.rib");
+}
 
 // Formatted diagnostics, for comparing two runs.
 inline std::vector<std::string> formatted(const Result& r) {
