@@ -196,7 +196,13 @@ MakeResult make_shadow(const std::string& input, const std::string& output,
     r.skipped = true;
     return r;
   }
-  DepthMap depth = read_depth(input);
+  return make_shadow(read_depth(input), output, options);
+}
+
+MakeResult make_shadow(const DepthMap& depth, const std::string& output,
+                       const MakeOptions& options) {
+  if (depth.depth.channels != 1 || !depth.depth.valid() || depth.depth.empty())
+    fail(output, "cannot make shadow map", "the depth image needs one channel and some pixels");
   OIIO::ImageBuf src = wrap_image(depth.depth);
   MakeOptions o = options;
   o.type = PixelType::float32;  // depths are never quantized

@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "image/depth_map.h"
 #include "image/image.h"
 
 namespace image {
@@ -53,6 +54,10 @@ MakeResult make_texture(const std::string& input, const std::string& output,
 // "worldtoscreen" attributes hold the light's view (as render's "zfile"/"shadowmap"
 // displays write them), or a PRMan-style raw zfile. The map keeps both matrices.
 MakeResult make_shadow(const std::string& input, const std::string& output,
+                       const MakeOptions& options);
+// The same map from depths in memory (what a "shadow"/"shadowmap" display writes): the file is
+// identical to make_shadow of a depth file holding `depth`. options.only_if_newer is ignored.
+MakeResult make_shadow(const DepthMap& depth, const std::string& output,
                        const MakeOptions& options);
 // A lat-long picture in RenderMan's layout (+z up: the top row looks along +z; s = 0.5 at +x).
 MakeResult make_latlong_environment(const std::string& input, const std::string& output,

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "image/depth_map.h"
+#include "image/map_make.h"
 
 namespace reyes {
 
@@ -94,10 +95,8 @@ bool add_item(std::string item, bool alone, const std::vector<AovChannel>& aovs,
   return true;
 }
 
-// One implementation of the zfile layout for the writer here and MakeShadow's reader:
-// image/depth_map.h.
-bool write_zfile(const FinishedImage& img, const DisplaySpec& spec, const DisplayMatrices& matrices,
-                 std::string* error) {
+// The depth channel and the view of a finished image, as zfile and shadow displays store them.
+image::DepthMap depth_map_of(const FinishedImage& img, const DisplayMatrices& matrices) {
   image::DepthMap map;
   map.depth = image::Image(img.window.width(), img.window.height(), 1);
   map.depth.channel_names = {"Z"};
@@ -107,8 +106,18 @@ bool write_zfile(const FinishedImage& img, const DisplaySpec& spec, const Displa
           img.pixel(x, y)[finished_layout::depth];
   map.world_to_camera = matrices.world_to_camera;
   map.world_to_screen = matrices.world_to_screen;
+  return map;
+}
+
+// One implementation of the zfile layout (image/depth_map.h) and of the shadow map
+// (image/map_make.h) for these displays, txmake and MakeShadow.
+bool write_depth_display(const FinishedImage& img, const DisplaySpec& spec,
+                         const DisplayMatrices& matrices, bool shadow_map, std::string* error) {
   try {
-    image::write_zfile(spec.name, map);
+    if (shadow_map)
+      image::make_shadow(depth_map_of(img, matrices), spec.name, image::MakeOptions{});
+    else
+      image::write_zfile(spec.name, depth_map_of(img, matrices));
   } catch (const image::ImageError& e) {
     *error = e.what();
     return false;
@@ -246,16 +255,18 @@ bool write_display(const FinishedImage& img, const DisplaySpec& spec,
   };
   if (img.window.empty()) return fail("the image is empty (crop window selects no pixel)");
   std::string error;
-  if (spec.type == "zfile") {
+  const bool shadow_map = spec.type == "shadow" || spec.type == "shadowmap";
+  if (spec.type == "zfile" || shadow_map) {
     if (spec.mode != "z") {
       std::string msg = "Display: '";
       msg += spec.name;
-      msg += "': a zfile stores depth only; mode '";
+      msg += shadow_map ? "': a shadow map stores depth only; mode '"
+                        : "': a zfile stores depth only; mode '";
       msg += spec.mode;
       msg += "' ignored";
       diagnostics.warning(base::ErrorCode::consistency, spec.loc, std::move(msg));
     }
-    if (!write_zfile(img, spec, matrices, &error)) return fail(error);
+    if (!write_depth_display(img, spec, matrices, shadow_map, &error)) return fail(error);
     return true;
   }
   static constexpr const char* file_types[] = {"file",    "tiff", "framebuffer",
@@ -265,7 +276,7 @@ bool write_display(const FinishedImage& img, const DisplaySpec& spec,
   if (!known) {
     std::string why = "display type '";
     why += spec.type;
-    why += "' is not supported (file, tiff, framebuffer, openexr, exr, png, zfile)";
+    why += "' is not supported (file, tiff, framebuffer, openexr, exr, png, zfile, shadow)";
     return fail(why);
   }
   auto di = display_image(img, spec, settings, aovs, &error);

@@ -68,7 +68,10 @@ std::optional<DisplayImage> display_image(const FinishedImage& img, const Displa
 // default "ri.pic") gets the type's format: TIFF for file, tiff and framebuffer, OpenEXR for
 // openexr/exr, PNG for png. "zfile" writes the raw depth file of image::write_zfile (magic,
 // width, height, world-to-camera, world-to-screen, depths; shading.md 4.5), which MakeShadow
-// and txmake --shadow read. Failures are reported at spec.loc and return false.
+// and txmake --shadow read. "shadow" (alias "shadowmap") writes the finished shadow map
+// directly: the file image::make_shadow (txmake --shadow) makes from that zfile. Both take the
+// depth channel whatever the mode (another mode than "z" is warned about). Failures are
+// reported at spec.loc and return false.
 bool write_display(const FinishedImage& img, const DisplaySpec& spec,
                    const OutputSettings& settings, const std::vector<AovChannel>& aovs,
                    const DisplayMatrices& matrices, base::Diagnostics& diagnostics);

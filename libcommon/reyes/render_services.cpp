@@ -186,6 +186,12 @@ bool RenderServices::shadow(std::string_view name, int first_channel,
                             const shading::MapOptions& opt, int count, const float* p,
                             float* out) const {
   if (!scene_.maps) return Services::shadow(name, first_channel, opt, count, p, out);
+  image::LookupOptions lo = lookup_options(opt);
+  // No "bias" in the call: Option "shadow" "bias" [b], else 0 (shading.md 4.5).
+  if (!opt.bias_given && scene_.options) {
+    const rib::Param* b = state::find_named(scene_.options->named, "shadow:bias");
+    if (b && !b->floats.empty()) lo.bias = b->floats[0];
+  }
   Imath::M44f camera_to_world = spaces_.world_to_camera.inverse();
   std::vector<float> world(static_cast<size_t>(count) * 12);
   for (size_t k = 0; k < world.size(); k += 3) {
@@ -195,7 +201,7 @@ bool RenderServices::shadow(std::string_view name, int first_channel,
     world[k + 1] = w.y;
     world[k + 2] = w.z;
   }
-  return scene_.maps->shadow(std::string(name), lookup_options(opt), count, world.data(), out);
+  return scene_.maps->shadow(std::string(name), lo, count, world.data(), out);
 }
 
 void RenderServices::print(std::string_view text) {

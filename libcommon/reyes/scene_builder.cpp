@@ -304,6 +304,7 @@ void SceneBuilder::Impl::render_world() {
   mso.search_path = opt.searchpath.texture;
   mso.max_memory_mb = static_cast<float>(opt.limits.texturememory_kb) / 1024.0f;
   image::MapSystem maps(mso);
+  shading::builtins::WarnOnce warnings;  // "cannot read map" and the like: once per frame
   ShadingScene scene;
   scene.options = &opt;
   scene.named = &state.world_coordinate_systems();
@@ -462,6 +463,7 @@ void SceneBuilder::Impl::render_world() {
           ro.random_seed = (static_cast<uint64_t>(stats.frame) << 32) ^ grid_seed++;
           ro.specular_model = model;
           ro.flip_normals = g.flip_orientation;
+          ro.warnings = &warnings;
           runner.run(gl, ro);
           stats.shaded_points += n;
 

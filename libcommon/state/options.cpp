@@ -184,10 +184,16 @@ bool apply_hider(Options& o, const rib::Call& call, base::Diagnostics& diag) {
   if (const rib::Param* p = call.find("depthfilter")) {
     if (!p->strings.empty()) {
       const std::string& f = p->strings[0];
-      if (f == "min" || f == "max" || f == "average" || f == "midpoint")
+      if (f == "min" || f == "max" || f == "average") {
         o.depth_filter = f;
-      else
+      } else if (f == "midpoint") {
+        // The hider keeps only the nearest opaque surface of a sample, not the second one.
+        o.depth_filter = "min";
+        warn(diag, call, ErrorCode::unimplement,
+             "depth filter \"midpoint\" is not supported; using \"min\"");
+      } else {
         bad(diag, call, ErrorCode::badtoken, "unknown depth filter \"" + f + "\"");
+      }
     }
   }
   return true;

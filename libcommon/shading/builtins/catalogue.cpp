@@ -24,6 +24,7 @@ std::span<const int> Catalogue::overloads(std::string_view name) const {
 }
 
 bool WarnOnce::first(std::string_view key) {
+  std::lock_guard lock(mutex_);
   auto it = std::lower_bound(seen_.begin(), seen_.end(), key,
                              [](const std::string& e, std::string_view k) { return e < k; });
   if (it != seen_.end() && *it == key) return false;

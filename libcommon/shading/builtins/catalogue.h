@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <mutex>
 #include <span>
 #include <string>
 #include <string_view>
@@ -35,13 +36,14 @@ struct Value {
 
 // The one-time warnings already given (keys such as "texture:wood.tx"). The interpreter keeps
 // one per renderer or harness run and points CallContext::warnings at it, so "no map" and
-// similar messages appear once per run, not once per grid.
+// similar messages appear once per run, not once per grid. Safe to share between threads.
 class WarnOnce {
  public:
   // True the first time `key` is seen (and remembers it).
   bool first(std::string_view key);
 
  private:
+  std::mutex mutex_;
   std::vector<std::string> seen_;  // sorted
 };
 
