@@ -1,0 +1,205 @@
+// Shadow maps rendered by render itself (a "shadowmap" display) and used by a later frame of
+// the same stream (shading.md 4.5, 5.7, 5.8): reyes::render_stream over small RIB files, with
+// expected values worked out by hand from an orthographic light view.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "base/diagnostics.h"
+#include "image/depth_map.h"
+#include "image/image.h"
+#include "image/map_lookup.h"
+#include "image/map_make.h"
+#include "reyes/render_stream.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+class TwoPass : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("ribkit_two_pass_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    old_ = fs::current_path();
+    fs::current_path(dir_);  // the RIB names its files relative to the working directory
+  }
+  void TearDown() override {
+    fs::current_path(old_);
+    fs::remove_all(dir_);
+  }
+  // Renders `rib` (written to scene.rib); returns the messages.
+  std::vector<base::Diagnostic> render(const std::string& rib) {
+    std::ofstream(dir_ / "scene.rib") << rib;
+    base::CollectingSink sink;
+    base::Diagnostics diag(sink);
+    reyes::RenderOverrides o;
+    o.threads = 2;
+    reyes::render_stream({(dir_ / "scene.rib").string()}, o, diag);
+    return sink.messages;
+  }
+  fs::path dir_, old_;
+};
+
+// An 8×8 orthographic view of the default screen window [-1, 1]²: pixel i has its centre at
+// x = -1 + (i + 0.5)/4, so pixels 2..5 lie within |x| < 0.5. One unjittered sample per pixel.
+const char* const kView =
+    "Format 8 8 1\n"
+    "PixelSamples 1 1\n"
+    "PixelFilter \"box\" 1 1\n"
+    "Hider \"hidden\" \"jitter\" [0]\n";
+// The ground at camera depth 5 and, in the light pass, a 1×1 square just in front of it.
+const char* const kGround = "Polygon \"P\" [-2 -2 5  2 -2 5  2 2 5  -2 2 5]\n";
+const char* const kSquare =
+    "Polygon \"P\" [-0.5 -0.5 4.95  0.5 -0.5 4.95  0.5 0.5 4.95  -0.5 0.5 4.95]\n";
+
+std::string light_pass(const std::string& displays) {
+  std::string rib = "FrameBegin 1\n";
+  rib += kView;
+  rib += displays;
+  rib += "WorldBegin\n";
+  rib += kGround;
+  rib += kSquare;
+  rib += "WorldEnd\nFrameEnd\n";
+  return rib;
+}
+
+// The ground alone, lit by a shadowed distant light shining along the view (+z): matte with
+// Kd 1 under it is exactly 1 where the light reaches (N·L = 1), 0 in shadow.
+std::string beauty_pass(int frame, const std::string& file) {
+  std::string rib = "FrameBegin ";
+  rib += std::to_string(frame);
+  rib += "\n";
+  rib += kView;
+  rib += "Display \"" + file + "\" \"file\" \"rgb\"\n";
+  rib += "WorldBegin\n";
+  rib +=
+      "LightSource \"shadowdistant\" 1 \"from\" [0 0 0] \"to\" [0 0 1] \"shadowname\" "
+      "\"key.shd\" \"samples\" 4\n";
+  rib += "Surface \"matte\" \"Ka\" 0 \"Kd\" 1\n";
+  rib += kGround;
+  rib += "WorldEnd\nFrameEnd\n";
+  return rib;
+}
+
+int warnings(const std::vector<base::Diagnostic>& m) {
+  int n = 0;
+  for (const auto& d : m) n += d.severity == base::Severity::warning;
+  return n;
+}
+int errors(const std::vector<base::Diagnostic>& m) {
+  int n = 0;
+  for (const auto& d : m) n += d.severity == base::Severity::error;
+  return n;
+}
+
+TEST_F(TwoPass, ShadowmapDisplayWritesTheLightsDepthAndView) {
+  auto msgs =
+      render(light_pass("Display \"key.shd\" \"shadowmap\" \"z\"\n"
+                        "Display \"+key.z\" \"zfile\" \"z\"\n"));
+  EXPECT_EQ(errors(msgs), 0);
+  EXPECT_EQ(warnings(msgs), 0);
+  image::DepthMap map = image::read_depth("key.shd");
+  ASSERT_EQ(map.depth.width, 8);
+  ASSERT_EQ(map.depth.height, 8);
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x) {
+      const bool square = x >= 2 && x <= 5 && y >= 2 && y <= 5;
+      EXPECT_FLOAT_EQ(map.depth.at(x, y, 0), square ? 4.95f : 5.0f) << x << "," << y;
+    }
+  // The default camera: world = camera; orthographic screen = camera x, y (and z).
+  EXPECT_EQ(map.world_to_camera, image::identity_matrix());
+  EXPECT_FLOAT_EQ(map.world_to_screen[0], 1.0f);
+  EXPECT_FLOAT_EQ(map.world_to_screen[5], 1.0f);
+  EXPECT_FLOAT_EQ(map.world_to_screen[15], 1.0f);
+  EXPECT_FLOAT_EQ(map.world_to_screen[12], 0.0f);
+  EXPECT_FLOAT_EQ(map.world_to_screen[13], 0.0f);
+  // What txmake --shadow makes of the zfile of the same frame: the same map.
+  image::make_shadow("key.z", "txmake.shd", {});
+  image::DepthMap baked = image::read_depth("txmake.shd");
+  EXPECT_EQ(baked.depth.pixels, map.depth.pixels);
+  EXPECT_EQ(baked.world_to_camera, map.world_to_camera);
+  EXPECT_EQ(baked.world_to_screen, map.world_to_screen);
+  image::MapSystem maps;
+  auto info = maps.info("key.shd");
+  ASSERT_TRUE(info.has_value());
+  EXPECT_EQ(info->type, "shadow");
+  EXPECT_TRUE(info->has_matrices);
+}
+
+TEST_F(TwoPass, OneStreamRendersTheShadowThenUsesIt) {
+  // Frame 2: no bias, so the square's shadow (map 4.95 < 5) darkens the middle. Frame 3:
+  // Option "shadow" "bias" [0.1] lifts the map above the ground: no shadow at all.
+  auto msgs =
+      render(light_pass("Display \"key.shd\" \"shadowmap\" \"z\"\n") + beauty_pass(2, "plain.tif") +
+             "Option \"shadow\" \"bias\" [0.1]\n" + beauty_pass(3, "biased.tif"));
+  EXPECT_EQ(errors(msgs), 0);
+  EXPECT_EQ(warnings(msgs), 0);
+  image::Image plain = image::read("plain.tif");
+  image::Image biased = image::read("biased.tif");
+  ASSERT_EQ(plain.width, 8);
+  ASSERT_EQ(biased.width, 8);
+  // Inside the shadow, away from its edge (x, y in 3..4), and outside it (the corners).
+  for (int y : {3, 4})
+    for (int x : {3, 4}) {
+      EXPECT_EQ(plain.at(x, y, 0), 0.0f) << x << "," << y;
+      EXPECT_EQ(biased.at(x, y, 0), 1.0f) << x << "," << y;
+    }
+  for (int y : {0, 7})
+    for (int x : {0, 7}) {
+      EXPECT_EQ(plain.at(x, y, 0), 1.0f) << x << "," << y;
+      EXPECT_EQ(biased.at(x, y, 0), 1.0f) << x << "," << y;
+    }
+}
+
+TEST_F(TwoPass, ShadowDisplayTakesDepthWhateverTheModeAndSaysSo) {
+  auto msgs = render(light_pass("Display \"key.shd\" \"shadow\" \"rgba\"\n"));
+  EXPECT_EQ(errors(msgs), 0);
+  ASSERT_EQ(warnings(msgs), 1);
+  EXPECT_NE(msgs[0].message.find("stores depth only"), std::string::npos) << msgs[0].message;
+  EXPECT_FLOAT_EQ(image::read_depth("key.shd").depth.at(3, 3, 0), 4.95f);
+}
+
+TEST_F(TwoPass, MidpointDepthFilterIsReportedAndMinIsUsed) {
+  auto msgs =
+      render(light_pass("Hider \"hidden\" \"depthfilter\" \"midpoint\"\n"
+                        "Display \"key.shd\" \"shadowmap\" \"z\"\n"));
+  ASSERT_EQ(warnings(msgs), 1);
+  EXPECT_NE(msgs[0].message.find("\"midpoint\" is not supported"), std::string::npos)
+      << msgs[0].message;
+  // The minimum: the square's depth, not the midpoint 4.975 of square and ground.
+  EXPECT_FLOAT_EQ(image::read_depth("key.shd").depth.at(3, 3, 0), 4.95f);
+}
+
+TEST_F(TwoPass, MissingMapsWarnOncePerMapNamingTheShader) {
+  // Many grids, three missing maps: each named once, at its shader's call.
+  std::string rib = "Format 32 32 1\nWorldBegin\n";
+  rib +=
+      "LightSource \"shadowspot\" 1 \"from\" [0 0 0] \"to\" [0 0 1] \"shadowname\" "
+      "\"none.shd\"\n";
+  rib += "Surface \"paintedplastic\" \"texturename\" \"none.tx\"\n";
+  rib += "Translate 0 0 5\nSphere 1 -1 1 360\n";
+  rib += "Surface \"shinymetal\" \"texturename\" \"none.env\"\n";
+  rib += "Translate 0 0 1\nSphere 3 -3 3 360\n";
+  rib += "WorldEnd\n";
+  auto msgs = render(rib);
+  EXPECT_EQ(errors(msgs), 0);
+  ASSERT_EQ(warnings(msgs), 3);
+  auto said = [&](const std::string& map, const std::string& shader) {
+    for (const auto& d : msgs)
+      if (d.message.find("\"" + map + "\"") != std::string::npos &&
+          d.loc.to_string().find(shader) != std::string::npos)
+        return true;
+    return false;
+  };
+  EXPECT_TRUE(said("none.tx", "paintedplastic.sl"));
+  EXPECT_TRUE(said("none.env", "shinymetal.sl"));
+  EXPECT_TRUE(said("none.shd", "shadowspot.sl"));
+}
+
+}  // namespace
