@@ -202,4 +202,91 @@ TEST_F(TwoPass, MissingMapsWarnOncePerMapNamingTheShader) {
   EXPECT_TRUE(said("none.shd", "shadowspot.sl"));
 }
 
+// shadowpoint (shading.md 3.2): six maps rendered from the light along ±x, ±y, ±z; a point
+// uses the map of its direction's dominant axis. The light sits at the origin; a 1×1 square at
+// x = 2 shadows the middle of a wall at x = 4; a wall at y = -4 has nothing in front of it.
+TEST_F(TwoPass, ShadowpointPicksTheMapOfTheDominantAxis) {
+  // Rotate θ about y takes x to x·cosθ + z·sinθ (and z to z·cosθ − x·sinθ): these turn each
+  // axis onto the camera's +z.
+  const std::pair<const char*, const char*> faces[6] = {{"px", "Rotate -90 0 1 0\n"},
+                                                        {"nx", "Rotate 90 0 1 0\n"},
+                                                        {"py", "Rotate 90 1 0 0\n"},
+                                                        {"ny", "Rotate -90 1 0 0\n"},
+                                                        {"pz", ""},
+                                                        {"nz", "Rotate 180 0 1 0\n"}};
+  const char* const walls =
+      "Polygon \"P\" [4 -4 -4  4 4 -4  4 4 4  4 -4 4]\n"
+      "Polygon \"P\" [-4 -4 -4  4 -4 -4  4 -4 4  -4 -4 4]\n";
+  std::string rib;
+  int frame = 1;
+  for (const auto& [name, turn] : faces) {
+    rib += "FrameBegin ";
+    rib += std::to_string(frame++);
+    rib += "\nFormat 32 32 1\nPixelSamples 1 1\nPixelFilter \"box\" 1 1\n";
+    rib += "Display \"";
+    rib += name;
+    rib += ".shd\" \"shadowmap\" \"z\"\nProjection \"perspective\" \"fov\" [95]\n";
+    rib += turn;
+    rib += "WorldBegin\n";
+    rib += walls;
+    rib += "Polygon \"P\" [2 -0.5 -0.5  2 0.5 -0.5  2 0.5 0.5  2 -0.5 0.5]\n";
+    rib += "WorldEnd\nFrameEnd\n";
+  }
+  rib += "Option \"shadow\" \"bias\" [0.05]\n";
+  // Each wall seen from the light along +x and along -y, once lit by shadowpoint with the six
+  // maps and once by a plain pointlight (float pixels: Quantize "rgba" 0 0 0 0).
+  for (const char* look : {"px", "ny"})
+    for (bool shadowed : {true, false}) {
+      rib += "FrameBegin ";
+      rib += std::to_string(frame++);
+      rib += "\nFormat 16 16 1\nPixelSamples 1 1\nPixelFilter \"box\" 1 1\n";
+      rib += "Hider \"hidden\" \"jitter\" [0]\nQuantize \"rgba\" 0 0 0 0\n";
+      rib += "Display \"";
+      rib += shadowed ? "shadowed_" : "plain_";
+      rib += look;
+      rib += ".tif\" \"file\" \"rgb\"\n";
+      rib += "Projection \"perspective\" \"fov\" [90]\n";
+      rib += look[0] == 'p' ? faces[0].second : faces[3].second;
+      rib += "WorldBegin\n";
+      if (shadowed) {
+        rib += "LightSource \"shadowpoint\" 1 \"intensity\" 16";
+        for (const auto& [name, turn] : faces) {
+          rib += " \"sf";
+          rib += name;
+          rib += "\" \"";
+          rib += name;
+          rib += ".shd\"";
+        }
+      } else {
+        rib += "LightSource \"pointlight\" 1 \"intensity\" 16";
+      }
+      rib += "\nSurface \"matte\" \"Ka\" 0 \"Kd\" 1\n";
+      rib += walls;
+      rib += "WorldEnd\nFrameEnd\n";
+    }
+  auto msgs = render(rib);
+  EXPECT_EQ(errors(msgs), 0);
+  EXPECT_EQ(warnings(msgs), 0);
+  image::Image px = image::read("shadowed_px.tif"), px0 = image::read("plain_px.tif");
+  image::Image ny = image::read("shadowed_ny.tif"), ny0 = image::read("plain_ny.tif");
+  ASSERT_EQ(px.width, 16);
+  ASSERT_EQ(ny.width, 16);
+  // Looking along +x at the wall 4 away (half-width 4 at fov 90): the square's shadow covers
+  // |y|, |z| < 1, the middle 4×4 pixels; its 32² map is coarse, so only the middle 2×2 are
+  // checked for full shadow, and only pixels two or more away from it for none. The outermost
+  // pixels are left out: at the walls' shared edge (45° from both axes) a point uses a map
+  // that sees the other wall edge-on, where a bias of 0.05 is too small.
+  EXPECT_GT(px0.at(7, 7, 0), 0.95f);  // 16·cos³θ/16 near the middle
+  for (int y : {7, 8})
+    for (int x : {7, 8}) EXPECT_EQ(px.at(x, y, 0), 0.0f) << x << "," << y;
+  for (int y = 1; y < 15; ++y)
+    for (int x = 1; x < 15; ++x) {
+      if (x >= 4 && x <= 11 && y >= 4 && y <= 11) continue;
+      EXPECT_FLOAT_EQ(px.at(x, y, 0), px0.at(x, y, 0)) << x << "," << y;
+    }
+  // Looking along -y: that wall's map holds no occluder, so it is lit as without shadows.
+  for (int y = 1; y < 15; ++y)
+    for (int x = 1; x < 15; ++x) EXPECT_FLOAT_EQ(ny.at(x, y, 0), ny0.at(x, y, 0)) << x << "," << y;
+}
+
 }  // namespace
