@@ -3,6 +3,8 @@
 // expected values worked out by hand from an orthographic light view.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -33,7 +35,12 @@ class TwoPass : public ::testing::Test {
     fs::current_path(old_);
     fs::remove_all(dir_);
   }
+
+ public:
   // Renders `rib` (written to scene.rib); returns the messages.
+  std::vector<base::Diagnostic> render_rib(const std::string& rib) { return render(rib); }
+
+ protected:
   std::vector<base::Diagnostic> render(const std::string& rib) {
     std::ofstream(dir_ / "scene.rib") << rib;
     base::CollectingSink sink;
@@ -287,6 +294,83 @@ TEST_F(TwoPass, ShadowpointPicksTheMapOfTheDominantAxis) {
   // Looking along -y: that wall's map holds no occluder, so it is lit as without shadows.
   for (int y = 1; y < 15; ++y)
     for (int x = 1; x < 15; ++x) EXPECT_FLOAT_EQ(ny.at(x, y, 0), ny0.at(x, y, 0)) << x << "," << y;
+}
+
+// The render harness R0 of shading.md section 7: one pixel looking at the plane z = `plane_z`
+// (world = camera), exact 8-bit codes. Returns the pixel's codes.
+std::array<int, 4> r0(TwoPass& t, const std::string& world, float plane_z,
+                      std::vector<base::Diagnostic>* msgs = nullptr) {
+  std::string rib =
+      "Format 1 1 1\nPixelSamples 1 1\nPixelFilter \"box\" 1 1\nHider \"hidden\" \"jitter\" "
+      "[0]\nQuantize \"rgba\" 255 0 255 0\nProjection \"orthographic\"\nScreenWindow -1 1 -1 "
+      "1\nDisplay \"out.tif\" \"file\" \"rgba\"\nWorldBegin\n";
+  rib += world;
+  const std::string z = std::to_string(plane_z);
+  rib += "Polygon \"P\" [-2 -2 ";
+  rib += z;
+  rib += "  -2 2 ";
+  rib += z;
+  rib += "  2 2 ";
+  rib += z;
+  rib += "  2 -2 ";
+  rib += z;
+  rib += "]\nWorldEnd\n";
+  auto m = t.render_rib(rib);
+  if (msgs) *msgs = m;
+  image::Image img = image::read("out.tif");
+  std::array<int, 4> codes{-1, -1, -1, -1};
+  if (img.width != 1 || img.channels != 4) return codes;
+  for (int c = 0; c < 4; ++c) codes[c] = static_cast<int>(std::lround(img.at(0, 0, c) * 255));
+  return codes;
+}
+
+TEST_F(TwoPass, T37ShadowdistantBehindAndInFrontOfTheStoredDepth) {
+  // T-36's map (4×4, depth 5 everywhere, Nl = identity), but with NP scaling x and y by 1/4:
+  // the renderer shades the plane at its grid's vertices, out to x, y = ±2, and with the
+  // identity NP those lie outside the map (unoccluded), so the pixel would be lit.
+  image::DepthMap d;
+  d.depth = image::Image(4, 4, 1);
+  for (float& v : d.depth.pixels) v = 5;
+  d.world_to_screen[0] = d.world_to_screen[5] = 0.25f;
+  image::write_depth("m.z", d);
+  image::make_shadow("m.z", "m", {});
+  const std::string world =
+      "LightSource \"shadowdistant\" 1 \"to\" [0 0 1] \"shadowname\" \"m\"\n"
+      "Color 1\nSurface \"matte\"\n";
+  EXPECT_EQ(r0(*this, world, 6), (std::array<int, 4>{0, 0, 0, 255}));
+  EXPECT_EQ(r0(*this, world, 4), (std::array<int, 4>{255, 255, 255, 255}));
+}
+
+TEST_F(TwoPass, T40PaintedplasticTimesItsTexture) {
+  image::Image c(1, 1, 3);
+  for (float& v : c.pixels) v = 0.6f;
+  image::write("c.exr", c);
+  // Periodic: with the default black wrap a lookup at the plane's s = t = 0 (a corner of the
+  // single texel) would filter in the black border.
+  image::MakeOptions periodic;
+  periodic.swrap = periodic.twrap = image::Wrap::periodic;
+  image::make_texture("c.exr", "c.tx", periodic);
+  std::vector<base::Diagnostic> msgs;
+  EXPECT_EQ(r0(*this,
+               "LightSource \"ambientlight\" 1 \"intensity\" 1\nColor 1\n"
+               "Surface \"paintedplastic\" \"Ka\" 1 \"Kd\" 0 \"Ks\" 0 \"texturename\" \"c.tx\"\n",
+               5, &msgs),
+            (std::array<int, 4>{153, 153, 153, 255}));
+  EXPECT_EQ(warnings(msgs), 0);
+}
+
+TEST_F(TwoPass, T41ShinymetalReflectsItsEnvironment) {
+  image::Image e(8, 4, 3);
+  for (float& v : e.pixels) v = 0.6f;
+  image::write("e.exr", e);
+  image::make_latlong_environment("e.exr", "e.tx", {});
+  std::vector<base::Diagnostic> msgs;
+  EXPECT_EQ(r0(*this,
+               "Color 1\nSurface \"shinymetal\" \"Ka\" 0 \"Ks\" 0 \"Kr\" 1 \"texturename\" "
+               "\"e.tx\"\n",
+               5, &msgs),
+            (std::array<int, 4>{153, 153, 153, 255}));
+  EXPECT_EQ(warnings(msgs), 0);
 }
 
 }  // namespace
