@@ -108,15 +108,29 @@ void BucketRenderer::build_weights() {
   }
 }
 
-void BucketRenderer::add_grid(ShadedGrid grid, base::Diagnostics& diagnostics,
-                              const base::SourceLoc& loc) {
-  const std::string why = grid.check();
-  if (!why.empty()) {
-    std::string msg = "render: grid dropped: ";
-    msg += why;
-    diagnostics.error(base::ErrorCode::bug, loc, std::move(msg));
-    return;
-  }
+std::optional<BucketSpan> BucketRenderer::span_of(float minx, float miny, float maxx,
+                                                  float maxy) const {
+  if (!(minx <= maxx) || !(miny <= maxy) || buckets_x_ == 0 || buckets_y_ == 0) return std::nullopt;
+  const PixelRect region = sample_region();
+  // Pixels whose samples the bound may cover, then the output pixels those samples feed.
+  const double qx0 = std::max<double>(std::floor(minx), region.x0);
+  const double qx1 = std::min<double>(std::floor(maxx), region.x1 - 1);
+  const double qy0 = std::max<double>(std::floor(miny), region.y0);
+  const double qy1 = std::min<double>(std::floor(maxy), region.y1 - 1);
+  if (qx0 > qx1 || qy0 > qy1) return std::nullopt;
+  const PixelRect& w = framebuffer_.window;
+  BucketSpan s;
+  s.bx0 = std::max(0, (static_cast<int>(qx0) - margin_x_ - w.x0) / settings_.bucket_width);
+  s.bx1 =
+      std::min(buckets_x_ - 1, (static_cast<int>(qx1) + margin_x_ - w.x0) / settings_.bucket_width);
+  s.by0 = std::max(0, (static_cast<int>(qy0) - margin_y_ - w.y0) / settings_.bucket_height);
+  s.by1 = std::min(buckets_y_ - 1,
+                   (static_cast<int>(qy1) + margin_y_ - w.y0) / settings_.bucket_height);
+  if (s.bx0 > s.bx1 || s.by0 > s.by1) return std::nullopt;
+  return s;
+}
+
+std::optional<BucketSpan> BucketRenderer::span_of(const ShadedGrid& grid) const {
   float minx = FLT_MAX, miny = FLT_MAX, maxx = -FLT_MAX, maxy = -FLT_MAX;
   for (size_t v = 0; v < grid.vertex_count(); ++v) {
     const float x = grid.p[3 * v];
@@ -127,52 +141,80 @@ void BucketRenderer::add_grid(ShadedGrid grid, base::Diagnostics& diagnostics,
     miny = std::min(miny, y);
     maxy = std::max(maxy, y);
   }
-  if (minx > maxx || buckets_x_ == 0 || buckets_y_ == 0) return;
-  const PixelRect region = sample_region();
-  // Pixels whose samples the grid may cover, then the output pixels those samples feed.
-  const double qx0 = std::max<double>(std::floor(minx), region.x0);
-  const double qx1 = std::min<double>(std::floor(maxx), region.x1 - 1);
-  const double qy0 = std::max<double>(std::floor(miny), region.y0);
-  const double qy1 = std::min<double>(std::floor(maxy), region.y1 - 1);
-  if (qx0 > qx1 || qy0 > qy1) return;
-  const PixelRect& w = framebuffer_.window;
-  const int bx0 = std::max(0, (static_cast<int>(qx0) - margin_x_ - w.x0) / settings_.bucket_width);
-  const int bx1 =
-      std::min(buckets_x_ - 1, (static_cast<int>(qx1) + margin_x_ - w.x0) / settings_.bucket_width);
-  const int by0 = std::max(0, (static_cast<int>(qy0) - margin_y_ - w.y0) / settings_.bucket_height);
-  const int by1 = std::min(buckets_y_ - 1,
-                           (static_cast<int>(qy1) + margin_y_ - w.y0) / settings_.bucket_height);
-  if (bx0 > bx1 || by0 > by1) return;
+  return span_of(minx, miny, maxx, maxy);
+}
+
+BucketHider BucketRenderer::make_hider() const {
+  return BucketHider(settings_.hider, pattern_, PixelRect{});
+}
+
+void BucketRenderer::merge_stats(const RenderStats& local) {
+  stats_.buckets += local.buckets;
+  stats_.hider.micropolygons += local.hider.micropolygons;
+  stats_.hider.culled += local.hider.culled;
+  stats_.hider.sample_hits += local.hider.sample_hits;
+  stats_.peak_bucket_bytes = std::max(stats_.peak_bucket_bytes, local.peak_bucket_bytes);
+  stats_.hide_seconds += local.hide_seconds;
+  stats_.filter_seconds += local.filter_seconds;
+}
+
+void BucketRenderer::add_grid(ShadedGrid grid, base::Diagnostics& diagnostics,
+                              const base::SourceLoc& loc) {
+  const std::string why = grid.check();
+  if (!why.empty()) {
+    std::string msg = "render: grid dropped: ";
+    msg += why;
+    diagnostics.error(base::ErrorCode::bug, loc, std::move(msg));
+    return;
+  }
+  const std::optional<BucketSpan> span = span_of(grid);
+  if (!span) return;
   const uint32_t id = static_cast<uint32_t>(grids_.size());
   grids_.push_back(std::make_unique<ShadedGrid>(std::move(grid)));
-  grid_refs_.push_back(std::make_unique<std::atomic<int>>((bx1 - bx0 + 1) * (by1 - by0 + 1)));
-  for (int by = by0; by <= by1; ++by) {
-    for (int bx = bx0; bx <= bx1; ++bx) {
+  grid_refs_.push_back(std::make_unique<std::atomic<int>>(span->count()));
+  for (int by = span->by0; by <= span->by1; ++by) {
+    for (int bx = span->bx0; bx <= span->bx1; ++bx) {
       bucket_grids_[static_cast<size_t>(by * buckets_x_ + bx)].push_back(id);
     }
   }
   ++stats_.grids;
 }
 
-void BucketRenderer::render_bucket(int bucket, RenderStats& local, BucketHider& hider) {
-  const PixelRect core = bucket_rect(bucket);
-  const PixelRect region = core.grown(margin_x_, margin_y_);
-  std::vector<uint32_t>& list = bucket_grids_[static_cast<size_t>(bucket)];
-  const int channels = framebuffer_.channels;
-
+void BucketRenderer::hide_bucket(int bucket, const std::vector<const ShadedGrid*>& grids,
+                                 BucketHider& hider, RenderStats& local) const {
+  const PixelRect region = bucket_rect(bucket).grown(margin_x_, margin_y_);
   const auto start = std::chrono::steady_clock::now();
   hider.reset(region);
-  for (uint32_t id : list) hider.add(*grids_[id], id);
+  for (size_t k = 0; k < grids.size(); ++k) hider.add(*grids[k], static_cast<uint32_t>(k));
   hider.resolve();
-  const auto hidden = std::chrono::steady_clock::now();
-  local.hide_seconds += std::chrono::duration<double>(hidden - start).count();
+  local.hide_seconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   local.peak_bucket_bytes = std::max(local.peak_bucket_bytes, hider.peak_bytes());
+  const HiderStats& hs = hider.stats();
+  local.hider.micropolygons += hs.micropolygons;
+  local.hider.culled += hs.culled;
+  local.hider.sample_hits += hs.sample_hits;
+}
+
+void BucketRenderer::render_bucket(int bucket, RenderStats& local, BucketHider& hider) {
+  std::vector<uint32_t>& list = bucket_grids_[static_cast<size_t>(bucket)];
+  std::vector<const ShadedGrid*> grids;
+  grids.reserve(list.size());
+  for (uint32_t id : list) grids.push_back(grids_[id].get());
+  // Arrival order: the grid's index, which hide_bucket's k follows within this bucket.
+  hide_bucket(bucket, grids, hider, local);
   for (uint32_t id : list) {
     if (grid_refs_[id]->fetch_sub(1) == 1) grids_[id].reset();
   }
   list.clear();
   list.shrink_to_fit();
+  filter_bucket(bucket, hider, local);
+}
 
+void BucketRenderer::filter_bucket(int bucket, const BucketHider& hider, RenderStats& local) {
+  const PixelRect core = bucket_rect(bucket);
+  const int channels = framebuffer_.channels;
+  const auto hidden = std::chrono::steady_clock::now();
   const int ox_count = 2 * margin_x_ + 1;
   const size_t offsets = static_cast<size_t>(ox_count) * static_cast<size_t>(2 * margin_y_ + 1);
   const int n = pattern_.per_pixel();
@@ -238,10 +280,6 @@ void BucketRenderer::render_bucket(int bucket, RenderStats& local, BucketHider& 
   }
   local.filter_seconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - hidden).count();
-  const HiderStats& hs = hider.stats();
-  local.hider.micropolygons += hs.micropolygons;
-  local.hider.culled += hs.culled;
-  local.hider.sample_hits += hs.sample_hits;
   ++local.buckets;
 }
 
@@ -253,7 +291,7 @@ void BucketRenderer::render(const BucketDone& on_done) {
   auto work = [&]() {
     RenderStats local;
     try {
-      BucketHider hider(settings_.hider, pattern_, PixelRect{});
+      BucketHider hider = make_hider();
       for (int b = next.fetch_add(1); b < total; b = next.fetch_add(1)) {
         render_bucket(b, local, hider);
         if (on_done) {
@@ -267,13 +305,7 @@ void BucketRenderer::render(const BucketDone& on_done) {
       next.store(total);
     }
     std::lock_guard<std::mutex> lock(mutex);
-    stats_.buckets += local.buckets;
-    stats_.hider.micropolygons += local.hider.micropolygons;
-    stats_.hider.culled += local.hider.culled;
-    stats_.hider.sample_hits += local.hider.sample_hits;
-    stats_.peak_bucket_bytes = std::max(stats_.peak_bucket_bytes, local.peak_bucket_bytes);
-    stats_.hide_seconds += local.hide_seconds;
-    stats_.filter_seconds += local.filter_seconds;
+    merge_stats(local);
   };
   const int workers = std::min(settings_.threads, std::max(1, total));
   std::vector<std::thread> pool;

@@ -83,6 +83,18 @@ struct RenderStats {
 // framebuffer.window). Calls are serialised, but come from worker threads in completion order.
 using BucketDone = std::function<void(const Framebuffer&, const PixelRect&)>;
 
+// A rectangle of buckets (inclusive column and row ranges), numbered in scan order: bucket
+// (bx, by) is index by · buckets_x + bx.
+struct BucketSpan {
+  int bx0 = 0;
+  int by0 = 0;
+  int bx1 = -1;
+  int by1 = -1;
+
+  bool contains(int bx, int by) const { return bx >= bx0 && bx <= bx1 && by >= by0 && by <= by1; }
+  int count() const { return bx1 < bx0 || by1 < by0 ? 0 : (bx1 - bx0 + 1) * (by1 - by0 + 1); }
+};
+
 class BucketRenderer {
  public:
   explicit BucketRenderer(const RenderSettings& settings);
@@ -107,6 +119,35 @@ class BucketRenderer {
   // Exceptions from on_done or from allocation stop the workers and are rethrown here.
   void render(const BucketDone& on_done = {});
 
+  // The streaming interface (reyes/pipeline.h drives it): buckets are hidden one by one, from
+  // grids the caller keeps, in any order and from any thread (distinct buckets at once).
+  int buckets_x() const { return buckets_x_; }
+  int buckets_y() const { return buckets_y_; }
+  int bucket_count() const { return buckets_x_ * buckets_y_; }
+  // How many pixels beyond its own a bucket's samples reach (the filter margin): a bucket
+  // hides the samples of bucket_rect() grown by these.
+  int margin_x() const { return margin_x_; }
+  int margin_y() const { return margin_y_; }
+  // The output pixels of bucket `bucket` (scan order).
+  PixelRect bucket_rect(int bucket) const;
+  // The buckets whose samples a raster bound [minx, maxx] × [miny, maxy] may reach (the same
+  // rule add_grid uses); nullopt when it reaches none.
+  std::optional<BucketSpan> span_of(float minx, float miny, float maxx, float maxy) const;
+  // The span of a grid's finite vertices; nullopt when it reaches no bucket.
+  std::optional<BucketSpan> span_of(const ShadedGrid& grid) const;
+  // A hider for this renderer's settings and sample patterns (one per worker thread).
+  BucketHider make_hider() const;
+  // Hides `grids` (each must pass ShadedGrid::check()) on the samples of bucket `bucket`: grid
+  // k gets sequence number k, so the caller's order decides ties. Afterwards hider.resolved()
+  // holds the bucket's samples. Adds the hider's counters to `local`.
+  void hide_bucket(int bucket, const std::vector<const ShadedGrid*>& grids, BucketHider& hider,
+                   RenderStats& local) const;
+  // Filters the samples of the last hide_bucket(bucket, ...) on `hider` into the bucket's
+  // framebuffer pixels. Distinct buckets may be filtered concurrently.
+  void filter_bucket(int bucket, const BucketHider& hider, RenderStats& local);
+  // Adds a worker's counters to stats() (not thread-safe: call after the workers are done).
+  void merge_stats(const RenderStats& local);
+
   const Framebuffer& framebuffer() const { return framebuffer_; }
   const RenderStats& stats() const { return stats_; }
 
@@ -117,7 +158,6 @@ class BucketRenderer {
   };
   void build_weights();
   void render_bucket(int bucket, RenderStats& local, BucketHider& hider);
-  PixelRect bucket_rect(int bucket) const;
 
   RenderSettings settings_;
   SamplePattern pattern_;

@@ -54,6 +54,11 @@ std::string stats_json(const std::vector<FrameStats>& frames, double seconds_tot
     field("frame", static_cast<uint64_t>(f.frame));
     field("primitives", f.primitives);
     field("culled_before_dicing", f.culled_primitives);
+    field("occlusion_culled_primitives", f.occlusion_culled);
+    field("occlusion_culled_grids", f.occlusion_culled_grids);
+    field("occlusion_forwarded", f.occlusion_forwarded);
+    field("occlusion_tests", f.occlusion_tests);
+    field("late_grids", f.late_grids);
     field("splits", f.splits);
     field("grids", f.grids);
     field("micropolygons", f.micropolygons);
@@ -62,6 +67,9 @@ std::string stats_json(const std::vector<FrameStats>& frames, double seconds_tot
     seconds("seconds_dice_shade", f.seconds_dice_shade);
     seconds("seconds_hide", f.seconds_hide);
     seconds("seconds_output", f.seconds_output);
+    seconds("seconds_occlusion", f.seconds_occlusion);
+    seconds("seconds_render", f.seconds_render);
+    field("peak_grid_bytes", f.peak_grid_bytes);
     field("displays_written", f.displays_written, true);
     out += "}";
   }

@@ -17,6 +17,8 @@
 #include "reyes/display.h"
 #include "reyes/framebuffer.h"
 #include "reyes/output.h"
+#include "reyes/pipeline.h"
+#include "reyes/progress.h"
 #include "reyes/render_services.h"
 #include "shading/front/compiler.h"
 #include "shading/vm/grid_runner.h"
@@ -100,6 +102,50 @@ std::array<float, 16> to_array(const Imath::M44f& m) {
   for (int i = 0; i < 16; ++i) a[i] = m[i / 4][i % 4];
   return a;
 }
+
+// The services of one grid: the primitive's, with printf text kept for the grid (grids are
+// shaded on several threads; their text is printed afterwards, in grid order).
+class GridServices final : public shading::Services {
+ public:
+  GridServices(const shading::Services& base, std::string& printed)
+      : base_(base), printed_(printed) {}
+
+  bool current_to(std::string_view space, Imath::M44f& m) const override {
+    return base_.current_to(space, m);
+  }
+  bool attribute(std::string_view name, shading::QueryValue& out) const override {
+    return base_.attribute(name, out);
+  }
+  bool option(std::string_view name, shading::QueryValue& out) const override {
+    return base_.option(name, out);
+  }
+  bool rendererinfo(std::string_view name, shading::QueryValue& out) const override {
+    return base_.rendererinfo(name, out);
+  }
+  bool textureinfo(std::string_view file, std::string_view name,
+                   shading::QueryValue& out) const override {
+    return base_.textureinfo(file, name, out);
+  }
+  bool texture(std::string_view name, int first_channel, int nchannels,
+               const shading::MapOptions& opt, int count, const float* s, const float* t,
+               float* out) const override {
+    return base_.texture(name, first_channel, nchannels, opt, count, s, t, out);
+  }
+  bool environment(std::string_view name, int first_channel, int nchannels,
+                   const shading::MapOptions& opt, int count, const float* dir,
+                   float* out) const override {
+    return base_.environment(name, first_channel, nchannels, opt, count, dir, out);
+  }
+  bool shadow(std::string_view name, int first_channel, const shading::MapOptions& opt, int count,
+              const float* p, float* out) const override {
+    return base_.shadow(name, first_channel, opt, count, p, out);
+  }
+  void print(std::string_view text) override { printed_ += text; }
+
+ private:
+  const shading::Services& base_;
+  std::string& printed_;
+};
 
 }  // namespace
 
@@ -381,12 +427,20 @@ void SceneBuilder::Impl::render_world() {
   dice.grid_size = opt.limits.gridsize;
   dice.eyesplits = opt.limits.eyesplits;
 
+  // Everything shared by the grids is made here, on this thread and in primitive order (so
+  // shader loading reports in a fixed order); the pipeline's workers only read it.
   const auto start = Clock::now();
-  uint64_t grid_seed = 0;
-  for (Item& item : items) {
+  struct ItemShading {
+    shading::vm::ShaderSet set;
+    std::unique_ptr<RenderServices> services;
+  };
+  std::vector<ItemShading> shading_of(items.size());
+  std::vector<PipelineItem> work(items.size());
+  for (size_t k = 0; k < items.size(); ++k) {
+    const Item& item = items[k];
     ++stats.primitives;
     const state::Attributes& a = *item.attributes;
-    shading::vm::ShaderSet set;
+    shading::vm::ShaderSet& set = shading_of[k].set;
     set.surface =
         instance(a.surface ? *a.surface : default_surface, a, item.object_to_camera, "Surface");
     // A surface that cannot be loaded is shaded as if none were given (shading.md 3.1).
@@ -401,112 +455,139 @@ void SceneBuilder::Impl::render_world() {
                                     light.area ? "AreaLightSource" : "LightSource"))
         set.lights.push_back(li);
     }
-    RenderServices services(scene, a, item.object_to_camera,
-                            a.surface ? std::optional(a.surface->shader_to_camera) : std::nullopt);
-    dice.shading_rate = a.shading_rate;
-    dice.binary_dicing = a.dice_binary;
-    geom::RefineStats rstats;
-    geom::refine(
-        *item.primitive, dice,
-        [&](geom::Grid&& g, const geom::Primitive&, const geom::Decision& decision) {
-          shading::vm::GridGlobals gl;
-          gl.usize = g.usize;
-          gl.vsize = g.vsize;
-          const size_t n = g.size();
-          flatten(g.P, gl.P);
-          flatten(g.N, gl.N);
-          flatten(g.Ng, gl.Ng);
-          flatten(g.dPdu, gl.dPdu);
-          flatten(g.dPdv, gl.dPdv);
-          gl.u = g.u;
-          gl.v = g.v;
-          gl.du = g.du;
-          gl.dv = g.dv;
-          gl.s = g.s;
-          gl.t = g.t;
-          gl.I.resize(3 * n);
-          for (size_t i = 0; i < n; ++i) {
-            // Orthographic: rays run along the view axis (shading.md 6.2).
-            gl.I[3 * i] = perspective ? g.P[i].x : 0;
-            gl.I[3 * i + 1] = perspective ? g.P[i].y : 0;
-            gl.I[3 * i + 2] = g.P[i].z;
-          }
-          gl.Cs.resize(3 * n);
-          gl.Os.resize(3 * n);
-          const geom::GridVar* cs = g.find("Cs");
-          const geom::GridVar* os = g.find("Os");
-          for (size_t i = 0; i < n; ++i)
-            for (int c = 0; c < 3; ++c) {
-              gl.Cs[3 * i + c] = cs ? cs->at(i)[c] : a.color[c];
-              gl.Os[3 * i + c] = os ? os->at(i)[c] : a.opacity[c];
-            }
-          for (const geom::GridVar& v : g.vars) {
-            shading::vm::PrimVar pv;
-            pv.name = v.name;
-            pv.type = type_of(v);
-            for (size_t i = 0; i < n; ++i) {
-              if (pv.type.type == shading::Type::string) {
-                pv.strings.push_back(v.strings.empty() ? std::string()
-                                                       : v.strings[v.varying ? i : 0]);
-              } else {
-                const float* src = v.at(i);
-                pv.floats.insert(pv.floats.end(), src, src + v.components);
-              }
-            }
-            gl.primvars.push_back(std::move(pv));
-          }
-          shading::vm::GridRunner runner(set, g.usize, g.vsize);
-          shading::vm::RunOptions ro;
-          ro.services = &services;
-          ro.diagnostics = &diag;
-          ro.random_seed = (static_cast<uint64_t>(stats.frame) << 32) ^ grid_seed++;
-          ro.specular_model = model;
-          ro.flip_normals = g.flip_orientation;
-          runner.run(gl, ro);
-          stats.shaded_points += n;
-
-          ShadedGrid sg = ShadedGrid::sized(g.usize, g.vsize);
-          const std::vector<float>& P = runner.P();
-          const std::vector<float>& ci = runner.Ci();
-          const std::vector<float>& oi = runner.Oi();
-          for (size_t i = 0; i < n; ++i) {
-            Imath::V3f pc(P[3 * i], P[3 * i + 1], P[3 * i + 2]), pr;
-            if (decision.crosses_near && pc.z < opt.near_clip) {
-              // Behind the eye: no usable projection; the hider drops non-finite vertices.
-              const float nan = std::numeric_limits<float>::quiet_NaN();
-              sg.p[3 * i] = sg.p[3 * i + 1] = nan;
-            } else {
-              camera_to_raster.multVecMatrix(pc, pr);
-              sg.p[3 * i] = pr.x;
-              sg.p[3 * i + 1] = pr.y;
-            }
-            sg.p[3 * i + 2] = pc.z;
-            for (int c = 0; c < 3; ++c) {
-              sg.ci[3 * i + c] = ci[3 * i + c];
-              sg.oi[3 * i + c] = oi[3 * i + c];
-            }
-          }
-          sg.matte = a.matte;
-          sg.interpolation =
-              a.smooth_shading ? ShadingInterpolation::smooth : ShadingInterpolation::constant;
-          // Facing away: dPdu × dPdv (or its negation when Ng is flipped) points away from the
-          // eye, which with raster y down is a negative shoelace area (see reyes/grid.h).
-          if (a.sides == 1 && a.cull_backfacing)
-            sg.cull = g.flip_orientation ? FaceCull::positive_area : FaceCull::negative_area;
-          renderer.add_grid(std::move(sg), diag, item.loc);
-        },
-        &rstats);
-    stats.culled_primitives += rstats.culled;
-    stats.splits += rstats.splits;
-    stats.grids += rstats.grids;
-    stats.micropolygons += rstats.micropolygons;
+    shading_of[k].services = std::make_unique<RenderServices>(
+        scene, a, item.object_to_camera,
+        a.surface ? std::optional(a.surface->shader_to_camera) : std::nullopt);
+    work[k].primitive = item.primitive.get();
+    work[k].dice = dice;
+    work[k].dice.shading_rate = a.shading_rate;
+    work[k].dice.binary_dicing = a.dice_binary;
+    work[k].loc = item.loc;
   }
-  stats.seconds_dice_shade = seconds_since(start);
 
-  const auto hide_start = Clock::now();
-  renderer.render();
-  stats.seconds_hide = seconds_since(hide_start);
+  // Called from the pipeline's worker threads: reads the shared objects above only (the map
+  // system is thread-safe), and sends messages and printf text to the grid's own output.
+  const ShadeGrid shade = [&](uint32_t k, uint64_t seed, geom::Grid&& g,
+                              const geom::Decision& decision, base::Diagnostics& grid_diag,
+                              GridOutput& out) -> std::optional<ShadedGrid> {
+    const state::Attributes& a = *items[k].attributes;
+    shading::vm::GridGlobals gl;
+    gl.usize = g.usize;
+    gl.vsize = g.vsize;
+    const size_t n = g.size();
+    flatten(g.P, gl.P);
+    flatten(g.N, gl.N);
+    flatten(g.Ng, gl.Ng);
+    flatten(g.dPdu, gl.dPdu);
+    flatten(g.dPdv, gl.dPdv);
+    gl.u = std::move(g.u);
+    gl.v = std::move(g.v);
+    gl.du = std::move(g.du);
+    gl.dv = std::move(g.dv);
+    gl.s = std::move(g.s);
+    gl.t = std::move(g.t);
+    gl.I.resize(3 * n);
+    for (size_t i = 0; i < n; ++i) {
+      // Orthographic: rays run along the view axis (shading.md 6.2).
+      gl.I[3 * i] = perspective ? g.P[i].x : 0;
+      gl.I[3 * i + 1] = perspective ? g.P[i].y : 0;
+      gl.I[3 * i + 2] = g.P[i].z;
+    }
+    gl.Cs.resize(3 * n);
+    gl.Os.resize(3 * n);
+    const geom::GridVar* cs = g.find("Cs");
+    const geom::GridVar* os = g.find("Os");
+    for (size_t i = 0; i < n; ++i)
+      for (int c = 0; c < 3; ++c) {
+        gl.Cs[3 * i + c] = cs ? cs->at(i)[c] : a.color[c];
+        gl.Os[3 * i + c] = os ? os->at(i)[c] : a.opacity[c];
+      }
+    for (const geom::GridVar& v : g.vars) {
+      shading::vm::PrimVar pv;
+      pv.name = v.name;
+      pv.type = type_of(v);
+      for (size_t i = 0; i < n; ++i) {
+        if (pv.type.type == shading::Type::string) {
+          pv.strings.push_back(v.strings.empty() ? std::string() : v.strings[v.varying ? i : 0]);
+        } else {
+          const float* src = v.at(i);
+          pv.floats.insert(pv.floats.end(), src, src + v.components);
+        }
+      }
+      gl.primvars.push_back(std::move(pv));
+    }
+    GridServices services(*shading_of[k].services, out.printed);
+    shading::vm::GridRunner runner(shading_of[k].set, g.usize, g.vsize);
+    shading::vm::RunOptions ro;
+    ro.services = &services;
+    ro.diagnostics = &grid_diag;
+    ro.random_seed = seed;
+    ro.specular_model = model;
+    ro.flip_normals = g.flip_orientation;
+    runner.run(gl, ro);
+
+    ShadedGrid sg = ShadedGrid::sized(g.usize, g.vsize);
+    const std::vector<float>& P = runner.P();
+    const std::vector<float>& ci = runner.Ci();
+    const std::vector<float>& oi = runner.Oi();
+    for (size_t i = 0; i < n; ++i) {
+      Imath::V3f pc(P[3 * i], P[3 * i + 1], P[3 * i + 2]), pr;
+      if (decision.crosses_near && pc.z < opt.near_clip) {
+        // Behind the eye: no usable projection; the hider drops non-finite vertices.
+        const float nan = std::numeric_limits<float>::quiet_NaN();
+        sg.p[3 * i] = sg.p[3 * i + 1] = nan;
+      } else {
+        camera_to_raster.multVecMatrix(pc, pr);
+        sg.p[3 * i] = pr.x;
+        sg.p[3 * i + 1] = pr.y;
+      }
+      sg.p[3 * i + 2] = pc.z;
+      for (int c = 0; c < 3; ++c) {
+        sg.ci[3 * i + c] = ci[3 * i + c];
+        sg.oi[3 * i + c] = oi[3 * i + c];
+      }
+    }
+    sg.matte = a.matte;
+    sg.interpolation =
+        a.smooth_shading ? ShadingInterpolation::smooth : ShadingInterpolation::constant;
+    // Facing away: dPdu × dPdv (or its negation when Ng is flipped) points away from the
+    // eye, which with raster y down is a negative shoelace area (see reyes/grid.h).
+    if (a.sides == 1 && a.cull_backfacing)
+      sg.cull = g.flip_orientation ? FaceCull::positive_area : FaceCull::negative_area;
+    return sg;
+  };
+
+  PipelineSettings ps;
+  ps.threads = rs.threads;
+  ps.seed = static_cast<uint64_t>(stats.frame) << 32;
+  // The occlusion test reads the depth of the nearest fragment reaching zthreshold: only a
+  // fully opaque one hides everything behind it.
+  ps.occlusion_culling = opt.limits.zthreshold[0] >= 1 && opt.limits.zthreshold[1] >= 1 &&
+                         opt.limits.zthreshold[2] >= 1;
+  BucketDone on_done;
+  Progress progress(overrides.progress, renderer.bucket_count());
+  if (overrides.progress) {
+    on_done = [&](const Framebuffer&, const PixelRect&) { progress.bucket_done(); };
+  }
+  const PipelineStats pstats =
+      run_pipeline(work, renderer, ps, shade, on_done, diag, overrides.print);
+  progress.finish();
+  stats.culled_primitives = pstats.culled;
+  stats.splits = pstats.splits;
+  stats.grids = pstats.grids;
+  stats.micropolygons = pstats.micropolygons;
+  stats.occlusion_culled = pstats.occlusion_culled;
+  stats.occlusion_forwarded = pstats.occlusion_forwarded;
+  stats.occlusion_culled_grids = pstats.occlusion_culled_grids;
+  stats.occlusion_tests = pstats.occlusion_tests;
+  stats.late_grids = pstats.late_grids;
+  stats.peak_grid_bytes = pstats.peak_grid_bytes;
+  stats.seconds_render = seconds_since(start);
+  stats.seconds_dice_shade = pstats.refine_seconds;
+  stats.seconds_occlusion = pstats.occlusion_seconds;
+  stats.seconds_hide = renderer.stats().hide_seconds + renderer.stats().filter_seconds;
   stats.sample_hits = renderer.stats().hider.sample_hits;
+  stats.shaded_points = pstats.shaded_points;
 
   const auto out_start = Clock::now();
   OutputSettings os;

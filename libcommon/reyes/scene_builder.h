@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "base/diagnostics.h"
+#include "reyes/progress.h"
 #include "rib/handler.h"
 #include "state/options.h"
 
@@ -29,21 +30,32 @@ struct RenderOverrides {
   std::string output;                             // -o: the file of the single display
   state::SearchPaths defaults;                    // what `@` means in each search path
   std::function<void(std::string_view)> print;    // shaders' printf output
+  ProgressCallback progress;                      // buckets done (render --progress)
 };
 
 // What one frame cost and skipped (render --stats).
 struct FrameStats {
   int frame = 0;
-  uint64_t primitives = 0;         // made from requests
-  uint64_t culled_primitives = 0;  // pieces culled by their bound before dicing
+  uint64_t primitives = 0;              // made from requests
+  uint64_t culled_primitives = 0;       // pieces culled by their bound before dicing
+  uint64_t occlusion_culled = 0;        // pieces culled unshaded: hidden in every bucket they touch
+  uint64_t occlusion_forwarded = 0;     // times a hidden piece skipped a bucket
+  uint64_t occlusion_culled_grids = 0;  // grids of such pieces that reached only those buckets
+  uint64_t occlusion_tests = 0;         // buckets whose early grids were hidden for the test
+  uint64_t late_grids = 0;              // grids or pieces reaching only buckets already hidden
+  size_t peak_grid_bytes = 0;           // the most memory live shaded grids held at once
   uint64_t splits = 0;
   uint64_t grids = 0;
   uint64_t micropolygons = 0;
   uint64_t shaded_points = 0;
   uint64_t sample_hits = 0;
-  double seconds_dice_shade = 0;  // split, dice and shade
-  double seconds_hide = 0;        // sample, composite, filter
-  double seconds_output = 0;      // exposure, quantize, write
+  // Thread seconds (summed over the workers, which overlap): split, dice and shade; sample,
+  // composite and filter; the occlusion tests' hides. seconds_render is the pipeline's wall time.
+  double seconds_dice_shade = 0;
+  double seconds_hide = 0;
+  double seconds_occlusion = 0;
+  double seconds_render = 0;
+  double seconds_output = 0;  // exposure, quantize, write
   size_t displays_written = 0;
 };
 

@@ -1,6 +1,8 @@
 // render: the ribkit renderer. Renders RIB scenes (reyes::render_stream) and offers the shader
 // modes --check-shader, --dump-ir and the --testshade harness.
+#include <sys/ioctl.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -11,6 +13,7 @@
 
 #include "app/cli.h"
 #include "base/diagnostics.h"
+#include "reyes/progress.h"
 #include "reyes/render_stream.h"
 #include "shading/front/compiler.h"
 #include "shading/ir/text.h"
@@ -60,7 +63,7 @@ int main(int argc, char** argv) {
       "directories, then the built-in standard shaders. Exit status: 0 ok, 1 errors in the\n"
       "scene or shaders (what could be rendered is written), 2 usage.",
       "render"};
-  bool check = false, dump = false;
+  bool check = false, dump = false, progress = false;
   std::string testshade, grid = "1x1", rib, resolution, stats_file, output;
   std::vector<std::string> includes, outs, files;
   std::vector<float> crop;
@@ -75,7 +78,8 @@ int main(int argc, char** argv) {
   cli.add_option("--grid", grid, "harness grid size WxH (default 1x1)");
   cli.add_option("--rib", rib, "harness set-up as RIB text");
   cli.add_option("--out", outs, "harness output NAME=FILE (repeatable)")->allow_extra_args(false);
-  cli.add_option("--threads", threads, "bucket threads (default: every core)")
+  cli.add_option("--threads", threads,
+                 "worker threads for dicing, shading and hiding (default: every core)")
       ->check(CLI::Range(1, 256));
   cli.add_option("--crop", crop, "x0 x1 y0 y1: override CropWindow (NDC, for tiling)")
       ->expected(4)
@@ -85,6 +89,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 64));
   cli.add_option("--stats", stats_file, "write statistics (times, counts, peak memory) as JSON");
   cli.add_option("-o", output, "write the (single) display to this file instead");
+  cli.add_flag("--progress", progress,
+               "show a progress bar (buckets done, elapsed, estimate) on stderr when it is a "
+               "terminal");
   cli.add_option("files", files, "shader sources, or RIB scenes");
 
   return app::run(cli, argc, argv, [&]() -> int {
@@ -161,6 +168,17 @@ int main(int argc, char** argv) {
         o.defaults.shader += (o.defaults.shader.empty() ? "" : ":") + d;
     }
     o.print = [](std::string_view text) { std::cout << text << std::flush; };
+    // Only a terminal gets the bar: a redirected stderr keeps just the messages.
+    if (progress && isatty(STDERR_FILENO)) {
+      o.progress = [](const reyes::ProgressState& s) {
+        winsize ws{};
+        const int width = ioctl(STDERR_FILENO, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 0
+                              ? static_cast<int>(ws.ws_col) - 1
+                              : 79;
+        std::cerr << "\r" << reyes::progress_line(s, width) << "\x1b[K" << (s.final ? "\n" : "")
+                  << std::flush;
+      };
+    }
     if (files.empty()) files.push_back("-");
     const auto start = std::chrono::steady_clock::now();
     auto frames = reyes::render_stream(files, o, diag);
