@@ -66,4 +66,64 @@ check "and readable" test $? -eq 0
 "$render" --resolution 12 "$seed/28_minimal_sphere.rib" >/dev/null 2>&1
 check "a bad --resolution exits 2" test $? -eq 2
 
+# The bucket pipeline: a scene with splits, transparency, a random() shader and a back wall
+# gives identical pixels (imgview diff: no pixel differs by 1e-6) and the same counts for 1, 2
+# and 5 threads.
+cat >noisy.sl <<'SL'
+surface noisy() { Oi = Os; Ci = Oi * Cs * (0.5 + 0.5 * random()); }
+SL
+cat >det.rib <<'RIB'
+Option "searchpath" "shader" [".:@"]
+Format 96 72 1
+PixelSamples 3 3
+ShadingRate 0.5
+Option "limits" "bucketsize" [8 8]
+Display "det.tif" "file" "rgba"
+Projection "perspective" "fov" 40
+Translate 0 0 6
+WorldBegin
+Surface "noisy"
+AttributeBegin Color [1 0 0] Translate -0.6 0 0 Sphere 1 -1 1 360 AttributeEnd
+AttributeBegin Color [0 0 1] Opacity [0.5 0.5 0.5] Translate 0.6 0 -1 Sphere 1 -1 1 360 AttributeEnd
+AttributeBegin Color [0 1 0] Translate 0 0 2 Patch "bilinear" "P" [-4 -4 0 4 -4 0 -4 4 0 4 4 0] AttributeEnd
+WorldEnd
+RIB
+for t in 1 2 5; do
+  "$render" -o det$t.tif --threads $t --stats det$t.json det.rib 2>det$t.err
+  check "the pipeline scene renders with $t threads" test $? -eq 0
+  grep -o '"[a-z_]*": [0-9]*[,}]' det$t.json | grep -v seconds | grep -v bytes >det$t.counts
+done
+"$imgview" diff det1.tif det2.tif >/dev/null 2>&1
+check "1 and 2 threads: identical pixels" test $? -eq 0
+"$imgview" diff det1.tif det5.tif >det15.diff 2>&1
+check "1 and 5 threads: identical pixels" test $? -eq 0
+check "1 and 5 threads: max error 0" grep -q "max error 0$" det15.diff
+check "1 and 2 threads: the same counts" cmp -s det1.counts det2.counts
+check "1 and 5 threads: the same counts" cmp -s det1.counts det5.counts
+check "the scene splits" grep -q '"splits": [1-9]' det1.json
+check "--stats reports occlusion culling" grep -q '"occlusion_culled_primitives": [0-9]' det1.json
+check "--stats reports grids culled by occlusion" grep -q '"occlusion_culled_grids": [0-9]' det1.json
+check "--stats reports the live grids' peak memory" grep -q '"peak_grid_bytes": [1-9]' det1.json
+"$imgview" diff det1.tif "$tmp/fixed.tif" >/dev/null 2>&1
+check "and the comparison can fail (a different image differs)" test $? -ne 0
+
+# --progress draws only on a terminal: with stderr redirected nothing is added to it.
+"$render" --progress -o prog.tif det.rib 2>prog.err
+check "--progress exits 0" test $? -eq 0
+check "--progress prints nothing when stderr is not a terminal" test ! -s prog.err
+if command -v tmux >/dev/null; then
+  sock=ribkit-render-$$
+  tmux -L "$sock" new-session -d -x 100 -y 6 "'$render' --progress --threads 2 -o tp.tif --resolution 480x360 det.rib; sleep 20"
+  for _ in $(seq 1 150); do
+    tmux -L "$sock" capture-pane -p -t 0 >pane 2>/dev/null
+    grep -q "100%" pane && break
+    sleep 0.2
+  done
+  tmux -L "$sock" kill-server 2>/dev/null
+  check "tmux: the bar reaches 100% with every bucket done" grep -q "100%  2700/2700 buckets" pane
+  check "tmux: the bar is drawn" grep -q '^\[########################################\]' pane
+else
+  echo "tmux not installed: the --progress terminal check is skipped"
+fi
+
 summary
