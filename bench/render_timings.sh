@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Whole-program render timings: wall and CPU time (user + sys), peak RSS, the live grids' peak
-# (--stats peak_grid_bytes) and micropolygons per wall second, for
+# (--stats peak_grid_bytes) next to all grids' memory (total_grid_bytes: what a renderer keeping
+# every grid until hiding holds) and micropolygons per wall second, for
 #   - the quadric teapot benchmark (shared/scenes/bench/teapot_quadrics_big.rib), 2 threads;
 #   - the book's patch teapot (shared/scenes/seed/04_teapot_patches.rib) at 640x480, 1 and 2
 #     threads;
@@ -75,17 +76,18 @@ run() {
     local mp grid
     mp=$(grep -o '"micropolygons": [0-9]*' "$out/stats.json" | awk '{s += $2} END {print s}')
     grid=$(grep -o '"peak_grid_bytes": [0-9]*' "$out/stats.json" | awk '{print $2}' | sort -n | tail -1)
-    rows+=("$wall $user $sys $rss $mp $grid")
+    all=$(grep -o '"total_grid_bytes": [0-9]*' "$out/stats.json" | awk '{print $2}' | sort -n | tail -1)
+    rows+=("$wall $user $sys $rss $mp $grid $all")
   done
   printf '%s\n' "${rows[@]}" | sort -n | sed -n "$(((runs + 1) / 2))p" |
     awk -v name="$name" -v t="$t" '{
-      printf "| %s | %d | %.2f | %.2f | %.0f | %.1f | %.2f | %.2f |\n",
-        name, t, $1, $2 + $3, $4 / 1024, $6 / 1048576, $5 / 1e6, $5 / 1e6 / $1
+      printf "| %s | %d | %.2f | %.2f | %.0f | %.1f | %.1f | %.2f | %.2f |\n",
+        name, t, $1, $2 + $3, $4 / 1024, $6 / 1048576, $7 / 1048576, $5 / 1e6, $5 / 1e6 / $1
     }'
 }
 
-echo "| scene | threads | wall s | CPU s (user+sys) | peak RSS MB | peak grids MB | Mmp | Mmp/s (wall) |"
-echo "| --- | --- | --- | --- | --- | --- | --- | --- |"
+echo "| scene | threads | wall s | CPU s (user+sys) | peak RSS MB | live grids peak MB | all grids MB | Mmp | Mmp/s (wall) |"
+echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
 run "teapot_quadrics_big 1800x1200 6x6 rate 0.25" 2 "$shared/bench/teapot_quadrics_big.rib"
 run "04_teapot_patches 640x480" 1 "$shared/seed/04_teapot_patches.rib" --resolution 640x480
 run "04_teapot_patches 640x480" 2 "$shared/seed/04_teapot_patches.rib" --resolution 640x480

@@ -580,6 +580,7 @@ class Run {
         continue;
       }
       rec->refs.store(refs);
+      stats_.total_grid_bytes += rec->bytes;
       const size_t live = live_bytes_.fetch_add(rec->bytes) + rec->bytes;
       stats_.peak_grid_bytes = std::max(stats_.peak_grid_bytes, live);
       rec.release();

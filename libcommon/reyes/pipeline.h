@@ -61,6 +61,7 @@ struct PipelineStats {
   uint64_t occlusion_tests = 0;         // buckets whose early grids were hidden for the test
   uint64_t late_grids = 0;       // grids reaching only buckets already hidden (bounds too small)
   size_t peak_grid_bytes = 0;    // the most memory the live shaded grids held at once
+  size_t total_grid_bytes = 0;   // the memory of every shaded grid (all alive at once = this)
   double occlusion_seconds = 0;  // thread seconds of the occlusion hides
   double refine_seconds = 0;     // thread seconds of bounding, splitting, dicing and shading
 };

@@ -70,6 +70,7 @@ std::string stats_json(const std::vector<FrameStats>& frames, double seconds_tot
     seconds("seconds_occlusion", f.seconds_occlusion);
     seconds("seconds_render", f.seconds_render);
     field("peak_grid_bytes", f.peak_grid_bytes);
+    field("total_grid_bytes", f.total_grid_bytes);
     field("displays_written", f.displays_written, true);
     out += "}";
   }

@@ -582,6 +582,7 @@ void SceneBuilder::Impl::render_world() {
   stats.occlusion_tests = pstats.occlusion_tests;
   stats.late_grids = pstats.late_grids;
   stats.peak_grid_bytes = pstats.peak_grid_bytes;
+  stats.total_grid_bytes = pstats.total_grid_bytes;
   stats.seconds_render = seconds_since(start);
   stats.seconds_dice_shade = pstats.refine_seconds;
   stats.seconds_occlusion = pstats.occlusion_seconds;

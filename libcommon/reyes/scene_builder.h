@@ -44,6 +44,7 @@ struct FrameStats {
   uint64_t occlusion_tests = 0;         // buckets whose early grids were hidden for the test
   uint64_t late_grids = 0;              // grids or pieces reaching only buckets already hidden
   size_t peak_grid_bytes = 0;           // the most memory live shaded grids held at once
+  size_t total_grid_bytes = 0;          // the memory of all shaded grids together
   uint64_t splits = 0;
   uint64_t grids = 0;
   uint64_t micropolygons = 0;
