@@ -122,4 +122,14 @@ check "the shadowmap display's map equals txmake --shadow's" test $? -eq 0
 "$bin/imgview" diff "$one/maps.tif" "$mk/maps.tif" >"$tmp/diff" 2>&1
 check "scene.rib and the Makefile make the same picture" test $? -eq 0
 
+# The one-file scene makes its shadow map itself: ribfilter --deps does not ask for it, even
+# once it exists.
+(cd "$one" && "$bin/ribfilter" --expand --deps scene.rib) >"$tmp/deps" 2>"$tmp/deps.err"
+check "ribfilter --deps scene.rib succeeds" test $? -eq 0
+check "ribfilter --deps scene.rib does not list key.shd (a Display of frame 1)" \
+  bash -c "! grep -q 'key.shd' '$tmp/deps'"
+check "ribfilter --deps scene.rib lists the pictures MakeTexture reads" grep -q '^checker_f.png$' \
+  "$tmp/deps"
+check "ribfilter --deps scene.rib is quiet" test ! -s "$tmp/deps.err"
+
 summary

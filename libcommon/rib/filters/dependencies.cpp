@@ -229,6 +229,15 @@ void DependencyCollector::request(const Call& call) {
         produced_.insert(call.args[1].s);
       }
       break;
+    case RequestId::Display:
+      // What a frame writes (a "shadowmap" display, a picture used as a texture later) is made
+      // in this stream too.
+      if (!call.args.empty()) {
+        std::string_view name = call.args[0].s;
+        if (!name.empty() && name.front() == '+') name.remove_prefix(1);
+        produced_.emplace(name);
+      }
+      break;
     case RequestId::Procedural:
       procedural(call);
       break;

@@ -1,7 +1,9 @@
 // ribfilter --deps: every external file a RIB stream needs — archives, shaders (as .sl files
 // on the shader search path), textures and maps named in shader parameters and Make*
 // requests, procedural programs and DSOs — for build systems and asset tools (rib.md 8.5
-// item 5). Compares what it finds with the `##Shaders` / `##Textures` hints.
+// item 5). Files the stream makes itself (Make* outputs, Display files such as a shadow map
+// of an earlier frame) are not needed from outside and are left out once made. Compares what
+// it finds with the `##Shaders` / `##Textures` hints.
 #pragma once
 
 #include <cstdint>
@@ -68,7 +70,7 @@ class DependencyCollector final : public ForwardingHandler {
   std::string shader_path_, texture_path_, procedural_path_, archive_path_;
   std::vector<Dependency> found_;
   std::set<std::string, std::less<>> seen_paths_;
-  std::set<std::string, std::less<>> produced_;  // outputs of Make* requests
+  std::set<std::string, std::less<>> produced_;  // outputs of Make* requests and Displays
   std::set<std::string, std::less<>> builtin_;
   std::set<std::string, std::less<>> missing_;  // reported once each
   // What the stream uses, for the hint comparison: non-standard shader names, texture names.
