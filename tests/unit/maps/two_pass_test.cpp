@@ -164,6 +164,19 @@ TEST_F(TwoPass, OneStreamRendersTheShadowThenUsesIt) {
     }
 }
 
+TEST_F(TwoPass, OneStreamWithAZfileAndMakeShadow) {
+  // The older workflow in one file: a zfile display, MakeShadow between the frames.
+  auto msgs = render(light_pass("Display \"key.z\" \"zfile\" \"z\"\n") +
+                     "MakeShadow \"key.z\" \"key.shd\"\n" + beauty_pass(2, "plain.tif"));
+  EXPECT_EQ(errors(msgs), 0);
+  EXPECT_EQ(warnings(msgs), 0);
+  image::Image plain = image::read("plain.tif");
+  ASSERT_EQ(plain.width, 8);
+  EXPECT_EQ(plain.at(3, 4, 0), 0.0f);
+  EXPECT_EQ(plain.at(0, 0, 0), 1.0f);
+  EXPECT_EQ(plain.at(7, 7, 0), 1.0f);
+}
+
 TEST_F(TwoPass, ShadowDisplayTakesDepthWhateverTheModeAndSaysSo) {
   auto msgs = render(light_pass("Display \"key.shd\" \"shadow\" \"rgba\"\n"));
   EXPECT_EQ(errors(msgs), 0);
