@@ -62,6 +62,9 @@ const std::string& shadow_1k() {
 
 // A 32×32 grid of lookups with micropolygon-sized footprints, wandering over the map.
 void BM_TextureFiltered(benchmark::State& state) {
+  // Baked before the timing starts: a bake inside the first iteration made the benchmark
+  // settle on one (cold-cache) iteration per repetition.
+  const std::string& map = texture_2k();
   image::MapSystem maps;
   const int n = 1024;
   std::vector<float> s(4 * n), t(4 * n), out(3 * n);
@@ -78,7 +81,7 @@ void BM_TextureFiltered(benchmark::State& state) {
         t[4 * i + k] = ct[k];
       }
     }
-    maps.texture(texture_2k(), 0, 3, {}, n, s.data(), t.data(), out.data());
+    maps.texture(map, 0, 3, {}, n, s.data(), t.data(), out.data());
     benchmark::DoNotOptimize(out.data());
     offset += 0.013f;
     lookups += n;
@@ -89,6 +92,7 @@ void BM_TextureFiltered(benchmark::State& state) {
 BENCHMARK(BM_TextureFiltered)->Unit(benchmark::kMillisecond);
 
 void BM_Shadow16Samples(benchmark::State& state) {
+  const std::string& map = shadow_1k();  // baked before the timing starts
   image::MapSystem maps;
   const int n = 1024;
   std::vector<float> p(12 * n), out(n);
@@ -107,7 +111,7 @@ void BM_Shadow16Samples(benchmark::State& state) {
         p[12 * i + 3 * k + 2] = 6;
       }
     }
-    maps.shadow(shadow_1k(), opt, n, p.data(), out.data());
+    maps.shadow(map, opt, n, p.data(), out.data());
     benchmark::DoNotOptimize(out.data());
     offset = std::fmod(offset + 0.011f, 0.2f);
     lookups += n;
