@@ -81,13 +81,14 @@ run() {
   done
   printf '%s\n' "${rows[@]}" | sort -n | sed -n "$(((runs + 1) / 2))p" |
     awk -v name="$name" -v t="$t" '{
-      printf "| %s | %d | %.2f | %.2f | %.0f | %.1f | %.1f | %.2f | %.2f |\n",
-        name, t, $1, $2 + $3, $4 / 1024, $6 / 1048576, $7 / 1048576, $5 / 1e6, $5 / 1e6 / $1
+      printf "| %s | %d | %.2f | %.2f | %.0f | %.1f | %.1f | %.2f | %.2f | %.2f |\n",
+        name, t, $1, $2 + $3, $4 / 1024, $6 / 1048576, $7 / 1048576, $5 / 1e6, $5 / 1e6 / $1,
+        $5 / 1e6 / ($2 + $3)
     }'
 }
 
-echo "| scene | threads | wall s | CPU s (user+sys) | peak RSS MB | live grids peak MB | all grids MB | Mmp | Mmp/s (wall) |"
-echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+echo "| scene | threads | wall s | CPU s (user+sys) | peak RSS MB | live grids peak MB | all grids MB | Mmp | Mmp/s (wall) | Mmp/CPU s |"
+echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
 run "teapot_quadrics_big 1800x1200 6x6 rate 0.25" 2 "$shared/bench/teapot_quadrics_big.rib"
 run "04_teapot_patches 640x480" 1 "$shared/seed/04_teapot_patches.rib" --resolution 640x480
 run "04_teapot_patches 640x480" 2 "$shared/seed/04_teapot_patches.rib" --resolution 640x480
