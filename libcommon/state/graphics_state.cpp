@@ -208,7 +208,7 @@ Effect GraphicsState::control(const rib::Call& call) {
       open_block(BlockKind::world, call, true);
       camera_ = Camera{world_to_camera, camera_to_screen(options_), screen_to_raster(options_),
                        raster_to_ndc(options_)};
-      transform_.set_base(world_to_camera);
+      transform_.set_base_to_current();
       in_world_ = true;
       return Effect::world_begin;
     }

@@ -6,36 +6,60 @@
 
 namespace state {
 
-void TransformStack::update_handedness() {
+namespace {
+
+Imath::M44d to_double(const Imath::M44f& m) {
+  Imath::M44d d;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) d[i][j] = m[i][j];
+  return d;
+}
+
+Imath::M44f to_float(const Imath::M44d& m) {
+  Imath::M44f f;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) f[i][j] = static_cast<float>(m[i][j]);
+  return f;
+}
+
+}  // namespace
+
+void TransformStack::changed() {
+  top_.current_f = to_float(top_.current);
   // Handedness is a property of the whole object → camera map, so it is recomputed from the
   // matrix rather than toggled per request: Transform and CoordSysTransform replace it.
-  top_.left_handed = !math::flips_handedness(top_.current);
+  top_.left_handed = !math::flips_handedness(top_.current_f);
 }
 
 void TransformStack::set_base(const Imath::M44f& base) {
-  top_.base = base;
-  top_.current = base;
-  update_handedness();
+  top_.current = top_.base = to_double(base);
+  top_.base_f = base;
+  changed();
+}
+
+void TransformStack::set_base_to_current() {
+  top_.base = top_.current;
+  top_.base_f = top_.current_f;
 }
 
 void TransformStack::identity() {
   top_.current = top_.base;
-  update_handedness();
+  changed();
 }
 
 void TransformStack::set(const Imath::M44f& m) {
-  top_.current = m * top_.base;
-  update_handedness();
+  top_.current = to_double(m) * top_.base;
+  changed();
 }
 
 void TransformStack::concat(const Imath::M44f& m) {
-  top_.current = m * top_.current;
-  update_handedness();
+  top_.current = to_double(m) * top_.current;
+  changed();
 }
 
 void TransformStack::replace(const Imath::M44f& to_camera) {
-  top_.current = to_camera;
-  update_handedness();
+  top_.current = to_double(to_camera);
+  changed();
 }
 
 bool TransformStack::pop() {

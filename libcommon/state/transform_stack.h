@@ -15,16 +15,21 @@
 
 namespace state {
 
+// The matrices are kept and composed in double and rounded to float once per change: a scene
+// whose camera and objects sit 10^7 units from the origin composes object → camera from
+// translations that cancel, which float would leave off by whole units.
 class TransformStack {
  public:
   // Object → camera.
-  const Imath::M44f& current() const { return top_.current; }
+  const Imath::M44f& current() const { return top_.current_f; }
+  const Imath::M44d& current_precise() const { return top_.current; }
   // Camera space is left-handed; every mirroring transform flips it (rib.md 7.5).
   bool left_handed() const { return top_.left_handed; }
   // What Identity returns to: the identity (camera) before WorldBegin, world → camera after.
-  const Imath::M44f& base() const { return top_.base; }
+  const Imath::M44f& base() const { return top_.base_f; }
 
   void set_base(const Imath::M44f& base);  // and makes it current
+  void set_base_to_current();              // WorldBegin: base := current, in full precision
   void identity();                         // current := base
   void set(const Imath::M44f& m);          // Transform: current := m · base
   void concat(const Imath::M44f& m);       // current := m · current (m acts first)
@@ -38,10 +43,11 @@ class TransformStack {
 
  private:
   struct Entry {
-    Imath::M44f current, base;
+    Imath::M44d current, base;
+    Imath::M44f current_f, base_f;  // the same, rounded
     bool left_handed = true;
   };
-  void update_handedness();
+  void changed();  // after current changes: rounds it and recomputes the handedness
   Entry top_;
   std::vector<Entry> saved_;
 };
