@@ -2,6 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <numbers>
+
+#include "geom/stitch.h"
+#include "geom/surface.h"
 
 namespace geom {
 namespace {
@@ -62,6 +67,10 @@ Decision decide(const Primitive& prim, const DiceContext& ctx) {
   Decision d;
   const Imath::Box3f box = prim.bound();
   if (outside_frustum(box, ctx)) return d;
+  if (prim.always_split()) {
+    d.action = Action::split;
+    return d;
+  }
   if (ctx.perspective && box.min.z < ctx.near) {
     if (prim.eyesplits() < ctx.eyesplits && prim.depth() < ctx.max_split_depth) {
       d.action = Action::split;
@@ -90,11 +99,17 @@ Decision decide(const Primitive& prim, const DiceContext& ctx) {
   return d;
 }
 
-void refine(const Primitive& prim, const DiceContext& ctx,
-            const std::function<void(Grid&&, const Primitive&, const Decision&)>& sink,
-            RefineStats* stats) {
-  RefineStats local;
-  RefineStats& st = stats ? *stats : local;
+namespace {
+
+struct Leaf {
+  const Primitive* prim;
+  Decision decision;
+};
+
+// Depth first, lower halves first; split pieces are kept in `owned` until they are diced.
+void collect(const Primitive& prim, const DiceContext& ctx,
+             std::vector<std::unique_ptr<Primitive>>& owned, std::vector<Leaf>& leaves,
+             RefineStats& st) {
   const Decision d = decide(prim, ctx);
   switch (d.action) {
     case Action::cull:
@@ -104,16 +119,68 @@ void refine(const Primitive& prim, const DiceContext& ctx,
       ++st.splits;
       std::vector<std::unique_ptr<Primitive>> pieces;
       prim.split(ctx, pieces);
-      for (const auto& piece : pieces) refine(*piece, ctx, sink, &st);
+      for (auto& piece : pieces) {
+        collect(*piece, ctx, owned, leaves, st);
+        owned.push_back(std::move(piece));
+      }
       return;
     }
-    case Action::dice: {
-      ++st.grids;
-      st.micropolygons += static_cast<size_t>(d.nu) * static_cast<size_t>(d.nv);
-      if (d.crosses_near) ++st.crossing_near;
-      sink(prim.dice(d.nu, d.nv), prim, d);
+    case Action::dice:
+      leaves.push_back(Leaf{&prim, d});
       return;
+  }
+}
+
+int nearest_pow2(int n) {
+  // Nearest in log scale: 2^k when n < 2^k·√2.
+  int p = 1;
+  while (p < (1 << 20) && double(p) * std::numbers::sqrt2 < double(n)) p <<= 1;
+  return p;
+}
+
+// decide()'s rates as powers of two, at most ctx.grid_size micropolygons when possible.
+void power_of_two_rates(const DiceContext& ctx, Decision& d) {
+  const int nu = d.nu, nv = d.nv;
+  d.nu = ctx.binary_dicing ? round_up_pow2(nu) : nearest_pow2(nu);
+  d.nv = ctx.binary_dicing ? round_up_pow2(nv) : nearest_pow2(nv);
+  while (double(d.nu) * double(d.nv) > double(std::max(ctx.grid_size, 1)) &&
+         (d.nu > 1 || d.nv > 1)) {
+    // Halve the rate that grew most relative to what was asked.
+    if (d.nv <= 1 || (d.nu > 1 && double(d.nu) / nu >= double(d.nv) / nv))
+      d.nu /= 2;
+    else
+      d.nv /= 2;
+  }
+}
+
+}  // namespace
+
+void refine(const Primitive& prim, const DiceContext& ctx,
+            const std::function<void(Grid&&, const Primitive&, const Decision&)>& sink,
+            RefineStats* stats) {
+  RefineStats local;
+  RefineStats& st = stats ? *stats : local;
+  std::vector<std::unique_ptr<Primitive>> owned;
+  std::vector<Leaf> leaves;
+  collect(prim, ctx, owned, leaves, st);
+  std::vector<StitchPiece> pieces;
+  std::vector<size_t> piece_of(leaves.size(), SIZE_MAX);
+  for (size_t k = 0; k < leaves.size(); ++k) {
+    power_of_two_rates(ctx, leaves[k].decision);
+    if (const auto* s = dynamic_cast<const SurfacePrimitive*>(leaves[k].prim)) {
+      piece_of[k] = pieces.size();
+      pieces.push_back(StitchPiece{s, leaves[k].decision.nu, leaves[k].decision.nv});
     }
+  }
+  const Stitcher stitcher(std::move(pieces));
+  for (size_t k = 0; k < leaves.size(); ++k) {
+    const Decision& d = leaves[k].decision;
+    ++st.grids;
+    st.micropolygons += static_cast<size_t>(d.nu) * static_cast<size_t>(d.nv);
+    if (d.crosses_near) ++st.crossing_near;
+    Grid g = leaves[k].prim->dice(d.nu, d.nv);
+    if (piece_of[k] != SIZE_MAX) st.stitched_vertices += stitcher.stitch(piece_of[k], g);
+    sink(std::move(g), *leaves[k].prim, d);
   }
 }
 

@@ -57,6 +57,9 @@ class Primitive {
                      std::vector<std::unique_ptr<Primitive>>& out) const = 0;
   // A grid of (nu + 1) × (nv + 1) vertices, nu × nv micropolygons, nu, nv >= 1.
   virtual Grid dice(int nu, int nv) const = 0;
+  // True for a group of primitives (a PatchMesh's patches): never diced as a whole, always
+  // split into its parts (unless culled), so one refine() sees every part.
+  virtual bool always_split() const { return false; }
 
   // Splits made while the bound crossed the near plane, and splits in all, from the original.
   int eyesplits() const { return eyesplits_; }
@@ -91,8 +94,9 @@ bool outside_frustum(const Imath::Box3f& box, const DiceContext& ctx);
 void dice_rates(const RasterSize& size, const DiceContext& ctx, int* nu, int* nv);
 
 // Cull, split or dice (with its rates), in that order of tests: empty or outside the frustum →
-// cull; crossing the near plane in perspective → split until ctx.eyesplits; a dice estimate of
-// more than ctx.grid_size micropolygons → split (until ctx.max_split_depth); otherwise dice.
+// cull; a group → split; crossing the near plane in perspective → split until ctx.eyesplits; a dice
+// estimate of more than ctx.grid_size micropolygons → split (until ctx.max_split_depth); otherwise
+// dice.
 Decision decide(const Primitive& prim, const DiceContext& ctx);
 
 struct RefineStats {
@@ -100,11 +104,18 @@ struct RefineStats {
   size_t splits = 0;
   size_t grids = 0;
   size_t micropolygons = 0;
-  size_t crossing_near = 0;  // grids diced while still crossing the near plane
+  size_t crossing_near = 0;      // grids diced while still crossing the near plane
+  size_t stitched_vertices = 0;  // boundary vertices moved onto a coarser neighbour's edge
 };
 
 // Splits `prim` depth first until every piece is culled or diced, handing each grid (with the
 // piece it came from and the decision) to `sink`. Deterministic order: lower halves first.
+// Crack-free dicing: every piece is diced at power-of-two rates (decide()'s rates rounded to
+// the nearest power of two in log scale, or up with binary dicing, then halved while over the
+// grid size), so along an edge shared by two pieces of one surface the coarser piece's vertices
+// are a subset of the finer piece's; the finer piece's other boundary vertices are moved onto
+// the coarser piece's chords (geom/stitch.h), which closes the T-junction cracks. The decision
+// handed to `sink` carries the rates actually used.
 void refine(const Primitive& prim, const DiceContext& ctx,
             const std::function<void(Grid&&, const Primitive&, const Decision&)>& sink,
             RefineStats* stats = nullptr);

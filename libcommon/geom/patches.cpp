@@ -224,9 +224,11 @@ bool make_patches(const rib::Call& call, const PrimitiveAttributes& attrs, base:
           c[2] = h.z;
           c[3] = h.w;
         }
-      made.push_back(std::make_unique<BezierPatch>(
+      auto patch = std::make_unique<BezierPatch>(
           std::move(hull), shared, face_vars(*vars, info, face), float(pi) / nup,
-          float(pi + 1) / nup, float(pj) / nvp, float(pj + 1) / nvp));
+          float(pi + 1) / nup, float(pj) / nvp, float(pj + 1) / nvp);
+      patch->set_lattice_cell(pi, pj);
+      made.push_back(std::move(patch));
     }
   }
   for (auto& m : made) out.push_back(std::move(m));

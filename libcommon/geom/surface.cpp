@@ -116,9 +116,11 @@ void SurfacePrimitive::split(const DiceContext& ctx,
   if (along_u) {
     const float mid = 0.5f * (u0_ + u1_);
     lo->u1_ = hi->u0_ = mid;
+    lo->lattice_.u1 = hi->lattice_.u0 = lattice_.u0 + (lattice_.u1 - lattice_.u0) / 2;
   } else {
     const float mid = 0.5f * (v0_ + v1_);
     lo->v1_ = hi->v0_ = mid;
+    lo->lattice_.v1 = hi->lattice_.v0 = lattice_.v0 + (lattice_.v1 - lattice_.v0) / 2;
   }
   for (SurfacePrimitive* p : {lo.get(), hi.get()}) {
     p->depth_ = depth_ + 1;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <memory>
 
 #include "geom/factory.h"
@@ -35,6 +36,23 @@ class SurfacePrimitive : public Primitive {
   void split(const DiceContext& ctx, std::vector<std::unique_ptr<Primitive>>& out) const final;
   Grid dice(int nu, int nv) const final;
 
+  // The piece's rectangle on an integer lattice: the original primitive (or its cell of a patch
+  // mesh) spans kLatticeCell units per direction and every split halves a side exactly, so
+  // neighbouring pieces of one surface compare their shared edges without rounding.
+  static constexpr int64_t kLatticeCell = int64_t(1) << 40;
+  struct Lattice {
+    int64_t u0 = 0, u1 = kLatticeCell, v0 = 0, v1 = kLatticeCell;
+  };
+  const Lattice& lattice() const { return lattice_; }
+  // Puts the piece in cell (i, j) of its surface's lattice (patch (i, j) of a PatchMesh).
+  void set_lattice_cell(int64_t i, int64_t j) {
+    lattice_ =
+        Lattice{i * kLatticeCell, (i + 1) * kLatticeCell, j * kLatticeCell, (j + 1) * kLatticeCell};
+  }
+
+  // An independent copy of this piece.
+  std::unique_ptr<SurfacePrimitive> copy() const { return clone(); }
+
   float u0() const { return u0_; }
   float u1() const { return u1_; }
   float v0() const { return v0_; }
@@ -63,6 +81,7 @@ class SurfacePrimitive : public Primitive {
   std::shared_ptr<const SurfaceShared> shared_;
   FaceVars vars_;
   float u0_ = 0, u1_ = 1, v0_ = 0, v1_ = 1;
+  Lattice lattice_;
 
  private:
   Imath::V3f normal_at(float s, float t, const Imath::V3f& dPds, const Imath::V3f& dPdt) const;

@@ -10,6 +10,7 @@
 
 #include "geom/factory.h"
 #include "geom/geometry.h"
+#include "geom/group.h"
 #include "image/map_lookup.h"
 #include "image/map_make.h"
 #include "math/filter.h"
@@ -161,6 +162,8 @@ struct SceneBuilder::Impl {
     pa.displacement_bound = a.displacement_bound.camera_radius();
     std::vector<std::unique_ptr<geom::Primitive>> made;
     if (!geom::make_primitives(call, pa, diag, made)) return;
+    // A mesh's patches are refined together, so the cracks between them are stitched too.
+    if (call.id == rib::RequestId::PatchMesh) geom::group_surfaces(made);
     std::shared_ptr<const state::Attributes> shared = state.shared_attributes();
     std::vector<uint32_t> lights;
     const auto& all = state.lights();

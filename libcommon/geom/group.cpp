@@ -1,0 +1,46 @@
+#include "geom/group.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace geom {
+
+PrimitiveGroup::PrimitiveGroup(std::vector<std::unique_ptr<SurfacePrimitive>> parts)
+    : parts_(std::move(parts)) {
+  for (const auto& p : parts_) bound_.extendBy(p->bound());
+}
+
+Imath::Box3f PrimitiveGroup::bound() const {
+  return bound_;
+}
+
+RasterSize PrimitiveGroup::estimate(const DiceContext& ctx) const {
+  RasterSize size;
+  for (const auto& p : parts_) {
+    const RasterSize s = p->estimate(ctx);
+    size.lu = std::max(size.lu, s.lu);
+    size.lv = std::max(size.lv, s.lv);
+  }
+  return size;
+}
+
+void PrimitiveGroup::split(const DiceContext&, std::vector<std::unique_ptr<Primitive>>& out) const {
+  for (const auto& p : parts_) out.push_back(p->copy());
+}
+
+Grid PrimitiveGroup::dice(int, int) const {
+  throw std::logic_error(
+      "geom::PrimitiveGroup::dice: a group is split into its parts, never diced");
+}
+
+void group_surfaces(std::vector<std::unique_ptr<Primitive>>& prims) {
+  if (prims.size() < 2) return;
+  for (const auto& p : prims)
+    if (!dynamic_cast<const SurfacePrimitive*>(p.get())) return;
+  std::vector<std::unique_ptr<SurfacePrimitive>> parts;
+  for (auto& p : prims) parts.emplace_back(static_cast<SurfacePrimitive*>(p.release()));
+  prims.clear();
+  prims.push_back(std::make_unique<PrimitiveGroup>(std::move(parts)));
+}
+
+}  // namespace geom

@@ -1,0 +1,96 @@
+#include "geom/stitch.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace geom {
+
+Stitcher::Stitcher(std::vector<StitchPiece> pieces) : pieces_(std::move(pieces)) {
+  bool first = true;
+  for (size_t k = 0; k < pieces_.size(); ++k) {
+    const StitchPiece& p = pieces_[k];
+    const SurfacePrimitive::Lattice& l = p.piece->lattice();
+    const int64_t su = (l.u1 - l.u0) / std::max(p.nu, 1), sv = (l.v1 - l.v0) / std::max(p.nv, 1);
+    const auto id = static_cast<uint32_t>(k);
+    for (int64_t u : {l.u0, l.u1}) u_lines_[u].push_back(Edge{l.v0, l.v1, sv, id});
+    for (int64_t v : {l.v0, l.v1}) v_lines_[v].push_back(Edge{l.u0, l.u1, su, id});
+    if (first) {
+      u_min_ = l.u0, u_max_ = l.u1, v_min_ = l.v0, v_max_ = l.v1;
+      first = false;
+    }
+    u_min_ = std::min(u_min_, l.u0);
+    u_max_ = std::max(u_max_, l.u1);
+    v_min_ = std::min(v_min_, l.v0);
+    v_max_ = std::max(v_max_, l.v1);
+  }
+}
+
+size_t Stitcher::stitch(size_t k, Grid& grid) const {
+  const StitchPiece& p = pieces_[k];
+  if (grid.usize != p.nu + 1 || grid.vsize != p.nv + 1) return 0;
+  const SurfacePrimitive::Lattice& l = p.piece->lattice();
+  size_t moved = 0;
+  auto count = [&](auto&& f) {
+    const std::vector<Imath::V3f> old = grid.P;
+    f();
+    for (size_t i = 0; i < old.size(); ++i) moved += old[i] != grid.P[i] ? 1 : 0;
+  };
+  count([&] {
+    stitch_edge(k, grid, true, l.u0, 0);
+    stitch_edge(k, grid, true, l.u1, p.nu);
+    stitch_edge(k, grid, false, l.v0, 0);
+    stitch_edge(k, grid, false, l.v1, p.nv);
+  });
+  return moved;
+}
+
+void Stitcher::stitch_edge(size_t k, Grid& grid, bool u_line, int64_t line, int fixed) const {
+  const StitchPiece& p = pieces_[k];
+  const SurfacePrimitive::Lattice& l = p.piece->lattice();
+  const int64_t a0 = u_line ? l.v0 : l.u0, a1 = u_line ? l.v1 : l.u1;
+  const int n = u_line ? p.nv : p.nu;
+  if (n < 1 || (a1 - a0) % n != 0) return;
+  const int64_t spacing = (a1 - a0) / n;
+  const Lines& lines = u_line ? u_lines_ : v_lines_;
+  const int64_t lo = u_line ? u_min_ : v_min_, hi = u_line ? u_max_ : v_max_;
+  // The line itself and, on the lattice's outer boundary, the opposite boundary: across the
+  // seam of a closed surface.
+  const int64_t candidates[2] = {line, line == lo ? hi : (line == hi ? lo : line)};
+  for (int c = 0; c < 2; ++c) {
+    const bool seam = c == 1;
+    if (seam && candidates[1] == line) break;
+    auto it = lines.find(candidates[c]);
+    if (it == lines.end()) continue;
+    for (int j = 0; j <= n; ++j) {
+      const int64_t a = a0 + j * spacing;
+      for (const Edge& e : it->second) {
+        if (e.piece == k || e.spacing <= spacing || a < e.a0 || a > e.a1) continue;
+        if ((a - e.a0) % e.spacing == 0) continue;  // a vertex of the neighbour too
+        const int64_t aa = e.a0 + (a - e.a0) / e.spacing * e.spacing, ab = aa + e.spacing;
+        const SurfacePrimitive& nb = *pieces_[e.piece].piece;
+        const SurfacePrimitive::Lattice& m = nb.lattice();
+        // The neighbour's own local coordinates of its two vertices around `a`.
+        const int64_t n0 = u_line ? m.v0 : m.u0, n1 = u_line ? m.v1 : m.u1;
+        const int64_t f0 = u_line ? m.u0 : m.v0;
+        const float fixed_local = candidates[c] == f0 ? 0.0f : 1.0f;
+        const float ta = static_cast<float>(double(aa - n0) / double(n1 - n0));
+        const float tb = static_cast<float>(double(ab - n0) / double(n1 - n0));
+        const Imath::V3f pa = u_line ? nb.position(fixed_local, ta) : nb.position(ta, fixed_local);
+        const Imath::V3f pb = u_line ? nb.position(fixed_local, tb) : nb.position(tb, fixed_local);
+        const float w = static_cast<float>(double(a - aa) / double(ab - aa));
+        const Imath::V3f target = pa + (pb - pa) * w;
+        const size_t idx = u_line ? grid.index(fixed, j) : grid.index(j, fixed);
+        if (seam) {
+          // Across the seam the lattice says nothing: accept only a neighbour whose edge runs
+          // where this one does (a closed surface), never an unrelated opposite boundary.
+          const float d = (grid.P[idx] - target).length();
+          if (!(d <= 0.05f * (pb - pa).length() + 1e-6f * (1 + target.length()))) continue;
+        }
+        grid.P[idx] = target;
+        break;
+      }
+    }
+  }
+}
+
+}  // namespace geom

@@ -1,0 +1,50 @@
+// Stitching T-junctions between the diced pieces of one surface (geom::refine). Pieces are
+// rectangles of their surface's integer lattice (SurfacePrimitive::lattice) diced at
+// power-of-two rates, so along a shared edge the vertices of the coarser piece are vertices of
+// the finer one too; a finer piece's boundary vertex that falls inside a coarser neighbour's
+// edge segment is moved onto that segment's chord, evaluated by the neighbour itself. Closed
+// surfaces (a full sphere's seam, a periodic patch mesh) are stitched across the seam when the
+// two sides coincide.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include "geom/grid.h"
+#include "geom/surface.h"
+
+namespace geom {
+
+struct StitchPiece {
+  const SurfacePrimitive* piece = nullptr;
+  int nu = 1;  // the rates it is diced at: powers of two
+  int nv = 1;
+};
+
+class Stitcher {
+ public:
+  explicit Stitcher(std::vector<StitchPiece> pieces);
+
+  // Moves the boundary vertices of `grid`, diced from pieces[k] at its rates, that lie strictly
+  // inside a coarser neighbour's edge segment onto that segment. Returns how many moved.
+  size_t stitch(size_t k, Grid& grid) const;
+
+ private:
+  // One side of a piece on a lattice line: the range along the line and the vertex spacing.
+  struct Edge {
+    int64_t a0, a1, spacing;
+    uint32_t piece;
+  };
+  // Lines u = const (ranges along v) and v = const (ranges along u).
+  using Lines = std::map<int64_t, std::vector<Edge>>;
+
+  void stitch_edge(size_t k, Grid& grid, bool u_line, int64_t line, int fixed_index) const;
+
+  std::vector<StitchPiece> pieces_;
+  Lines u_lines_, v_lines_;
+  int64_t u_min_ = 0, u_max_ = 0, v_min_ = 0, v_max_ = 0;  // the lattice's extent
+};
+
+}  // namespace geom
