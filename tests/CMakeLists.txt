@@ -19,3 +19,12 @@ endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/golden/CMakeLists.txt)
   add_subdirectory(golden)
 endif()
+
+# Stability suite (tests/stability/): scenes that break naive renderers, each with assertions;
+# registered as stability.* so scripts/test runs them.
+add_executable(stability_tests ${CMAKE_CURRENT_SOURCE_DIR}/stability/stability_test.cpp)
+target_link_libraries(stability_tests PRIVATE common GTest::gtest GTest::gtest_main)
+target_compile_options(stability_tests PRIVATE ${RIBKIT_WARNINGS})
+target_compile_definitions(stability_tests PRIVATE
+  RIBKIT_STABILITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stability")
+gtest_discover_tests(stability_tests TEST_PREFIX "stability." DISCOVERY_TIMEOUT 60)

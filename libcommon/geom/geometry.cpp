@@ -84,6 +84,10 @@ Decision decide(const Primitive& prim, const DiceContext& ctx) {
     return d;
   }
   dice_rates(prim.estimate(ctx), ctx, &d.nu, &d.nv);
+  int min_nu = 1, min_nv = 1;
+  prim.minimum_rates(&min_nu, &min_nv);
+  d.nu = std::max(d.nu, min_nu);
+  d.nv = std::max(d.nv, min_nv);
   const double mpolys = double(d.nu) * double(d.nv);
   if (mpolys > ctx.grid_size) {
     if (prim.depth() < ctx.max_split_depth) {
@@ -172,7 +176,15 @@ void refine(const Primitive& prim, const DiceContext& ctx,
       pieces.push_back(StitchPiece{s, leaves[k].decision.nu, leaves[k].decision.nv});
     }
   }
-  const Stitcher stitcher(std::move(pieces));
+  // Seams are stitched only for one closed surface; a group's parts (a periodic PatchMesh) are
+  // stitched between each other but not across the mesh's wrap.
+  bool closed_u = false, closed_v = false;
+  SurfacePrimitive::Lattice extent;
+  if (const auto* root = dynamic_cast<const SurfacePrimitive*>(&prim)) {
+    Stitcher::closure(*root, &closed_u, &closed_v);
+    extent = root->lattice();
+  }
+  const Stitcher stitcher(std::move(pieces), extent, closed_u, closed_v);
   for (size_t k = 0; k < leaves.size(); ++k) {
     const Decision& d = leaves[k].decision;
     ++st.grids;

@@ -60,6 +60,12 @@ class Primitive {
   // True for a group of primitives (a PatchMesh's patches): never diced as a whole, always
   // split into its parts (unless culled), so one refine() sees every part.
   virtual bool always_split() const { return false; }
+  // The fewest micropolygons per direction that still give the piece an area: a full sphere
+  // diced 1 × 1 is a degenerate sliver whatever the ShadingRate. 1 × 1 by default.
+  virtual void minimum_rates(int* nu, int* nv) const {
+    *nu = 1;
+    *nv = 1;
+  }
 
   // Splits made while the bound crossed the near plane, and splits in all, from the original.
   int eyesplits() const { return eyesplits_; }
@@ -90,7 +96,7 @@ struct Decision {
 bool outside_frustum(const Imath::Box3f& box, const DiceContext& ctx);
 
 // nu, nv for raster lengths: ceil(L / sqrt(shading rate)), at least 1, powers of two with
-// binary dicing.
+// binary dicing. (decide() raises them to the primitive's minimum_rates.)
 void dice_rates(const RasterSize& size, const DiceContext& ctx, int* nu, int* nv);
 
 // Cull, split or dice (with its rates), in that order of tests: empty or outside the frustum →

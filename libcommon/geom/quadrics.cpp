@@ -72,6 +72,18 @@ float Quadric::thetamax_rad() const {
   }
 }
 
+void Quadric::minimum_rates(int* nu, int* nv) const {
+  const double quarter = std::numbers::pi / 2;
+  auto turns = [&](double angle) {
+    const double n = std::ceil(std::fabs(angle) / quarter - 1e-6);
+    return std::isfinite(n) ? static_cast<int>(std::clamp(n, 1.0, 64.0)) : 1;
+  };
+  *nu = turns(double(thetamax_rad()) * (u1_ - u0_));
+  *nv = 1;
+  if (p_.kind == QuadricKind::sphere || p_.kind == QuadricKind::torus)
+    *nv = turns(double(phi1_ - phi0_) * (v1_ - v0_));
+}
+
 void Quadric::profile(float v, float* rho, float* z, float* drho, float* dz) const {
   const auto& a = p_.a;
   switch (p_.kind) {

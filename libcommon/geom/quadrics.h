@@ -32,6 +32,9 @@ class Quadric final : public SurfacePrimitive {
   Imath::Box3f bound() const override;
   void eval(float s, float t, Imath::V3f* P, Imath::V3f* dPds, Imath::V3f* dPdt) const override;
   void eval_grid(int nu, int nv, Imath::V3f* P, Imath::V3f* dPds, Imath::V3f* dPdt) const override;
+  // One micropolygon per quarter turn of the piece's sweep (and of a sphere's or torus's
+  // profile angle), so a coarse dicing is still a solid, never a flat sliver.
+  void minimum_rates(int* nu, int* nv) const override;
 
   // Object-space position and derivatives with respect to the primitive's own u and v.
   void eval_object(float u, float v, Imath::V3f* P, Imath::V3f* dPdu, Imath::V3f* dPdv) const;

@@ -5,8 +5,21 @@
 
 namespace geom {
 
-Stitcher::Stitcher(std::vector<StitchPiece> pieces) : pieces_(std::move(pieces)) {
-  bool first = true;
+void Stitcher::closure(const SurfacePrimitive& surface, bool* closed_u, bool* closed_v) {
+  const Imath::Box3f b = surface.bound();
+  const float size = b.isEmpty() ? 0.0f : (b.max - b.min).length();
+  const float tol = 1e-6f * size;
+  *closed_u = *closed_v = size > 0 && std::isfinite(size);
+  for (int k = 0; k <= 8; ++k) {
+    const float t = float(k) / 8;
+    if ((surface.position(0, t) - surface.position(1, t)).length() > tol) *closed_u = false;
+    if ((surface.position(t, 0) - surface.position(t, 1)).length() > tol) *closed_v = false;
+  }
+}
+
+Stitcher::Stitcher(std::vector<StitchPiece> pieces, const SurfacePrimitive::Lattice& extent,
+                   bool closed_u, bool closed_v)
+    : pieces_(std::move(pieces)), extent_(extent), closed_u_(closed_u), closed_v_(closed_v) {
   for (size_t k = 0; k < pieces_.size(); ++k) {
     const StitchPiece& p = pieces_[k];
     const SurfacePrimitive::Lattice& l = p.piece->lattice();
@@ -14,14 +27,6 @@ Stitcher::Stitcher(std::vector<StitchPiece> pieces) : pieces_(std::move(pieces))
     const auto id = static_cast<uint32_t>(k);
     for (int64_t u : {l.u0, l.u1}) u_lines_[u].push_back(Edge{l.v0, l.v1, sv, id});
     for (int64_t v : {l.v0, l.v1}) v_lines_[v].push_back(Edge{l.u0, l.u1, su, id});
-    if (first) {
-      u_min_ = l.u0, u_max_ = l.u1, v_min_ = l.v0, v_max_ = l.v1;
-      first = false;
-    }
-    u_min_ = std::min(u_min_, l.u0);
-    u_max_ = std::max(u_max_, l.u1);
-    v_min_ = std::min(v_min_, l.v0);
-    v_max_ = std::max(v_max_, l.v1);
   }
 }
 
@@ -52,13 +57,14 @@ void Stitcher::stitch_edge(size_t k, Grid& grid, bool u_line, int64_t line, int 
   if (n < 1 || (a1 - a0) % n != 0) return;
   const int64_t spacing = (a1 - a0) / n;
   const Lines& lines = u_line ? u_lines_ : v_lines_;
-  const int64_t lo = u_line ? u_min_ : v_min_, hi = u_line ? u_max_ : v_max_;
-  // The line itself and, on the lattice's outer boundary, the opposite boundary: across the
-  // seam of a closed surface.
-  const int64_t candidates[2] = {line, line == lo ? hi : (line == hi ? lo : line)};
+  const int64_t lo = u_line ? extent_.u0 : extent_.v0, hi = u_line ? extent_.u1 : extent_.v1;
+  const bool closed = u_line ? closed_u_ : closed_v_;
+  // The line itself and, on the lattice's outer boundary of a closed surface, the opposite
+  // boundary: the same curve across the seam.
+  const int64_t across = !closed ? line : (line == lo ? hi : (line == hi ? lo : line));
+  const int64_t candidates[2] = {line, across};
   for (int c = 0; c < 2; ++c) {
-    const bool seam = c == 1;
-    if (seam && candidates[1] == line) break;
+    if (c == 1 && candidates[1] == line) break;
     auto it = lines.find(candidates[c]);
     if (it == lines.end()) continue;
     for (int j = 0; j <= n; ++j) {
@@ -80,12 +86,6 @@ void Stitcher::stitch_edge(size_t k, Grid& grid, bool u_line, int64_t line, int 
         const float w = static_cast<float>(double(a - aa) / double(ab - aa));
         const Imath::V3f target = pa + (pb - pa) * w;
         const size_t idx = u_line ? grid.index(fixed, j) : grid.index(j, fixed);
-        if (seam) {
-          // Across the seam the lattice says nothing: accept only a neighbour whose edge runs
-          // where this one does (a closed surface), never an unrelated opposite boundary.
-          const float d = (grid.P[idx] - target).length();
-          if (!(d <= 0.05f * (pb - pa).length() + 1e-6f * (1 + target.length()))) continue;
-        }
         grid.P[idx] = target;
         break;
       }

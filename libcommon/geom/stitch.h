@@ -2,9 +2,8 @@
 // rectangles of their surface's integer lattice (SurfacePrimitive::lattice) diced at
 // power-of-two rates, so along a shared edge the vertices of the coarser piece are vertices of
 // the finer one too; a finer piece's boundary vertex that falls inside a coarser neighbour's
-// edge segment is moved onto that segment's chord, evaluated by the neighbour itself. Closed
-// surfaces (a full sphere's seam, a periodic patch mesh) are stitched across the seam when the
-// two sides coincide.
+// edge segment is moved onto that segment's chord, evaluated by the neighbour itself. A surface
+// closed in u or v (a full sphere's seam, a torus) is also stitched across its seam.
 #pragma once
 
 #include <cstddef>
@@ -25,7 +24,14 @@ struct StitchPiece {
 
 class Stitcher {
  public:
-  explicit Stitcher(std::vector<StitchPiece> pieces);
+  // `closed_u`: the lines u = extent.u0 and u = extent.u1 are the same curve (likewise v);
+  // `extent` is the whole surface's lattice rectangle.
+  Stitcher(std::vector<StitchPiece> pieces, const SurfacePrimitive::Lattice& extent, bool closed_u,
+           bool closed_v);
+
+  // Whether `surface` (a whole primitive) meets itself along u = 0 / u = 1 (and v = 0 / v = 1):
+  // positions along both lines agree to 1e-6 of the bound's size at nine points.
+  static void closure(const SurfacePrimitive& surface, bool* closed_u, bool* closed_v);
 
   // Moves the boundary vertices of `grid`, diced from pieces[k] at its rates, that lie strictly
   // inside a coarser neighbour's edge segment onto that segment. Returns how many moved.
@@ -44,7 +50,8 @@ class Stitcher {
 
   std::vector<StitchPiece> pieces_;
   Lines u_lines_, v_lines_;
-  int64_t u_min_ = 0, u_max_ = 0, v_min_ = 0, v_max_ = 0;  // the lattice's extent
+  SurfacePrimitive::Lattice extent_;
+  bool closed_u_ = false, closed_v_ = false;
 };
 
 }  // namespace geom

@@ -1,6 +1,7 @@
 #include "geom/surface.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 
 namespace geom {
@@ -9,10 +10,18 @@ namespace {
 constexpr int kSamples = 5;  // per direction, for the size estimate
 
 // In double: squared lengths of large geometry would overflow a float.
-bool degenerate(const Imath::V3f& n, const Imath::V3f& a, const Imath::V3f& b) {
+bool degenerate(const Imath::V3f& n, const Imath::V3f& a, const Imath::V3f& b,
+                const Imath::V3f& p) {
   const double la = Imath::V3d(a).length2(), lb = Imath::V3d(b).length2(),
                ln = Imath::V3d(n).length2();
   if (!(ln > 0) || !std::isfinite(ln)) return true;
+  // A derivative no longer than the rounding of the position it was computed from is noise
+  // (a collapsed row split by de Casteljau keeps differences of a few ulps): its cross product
+  // points anywhere. Bézier derivatives are differences of control points, so the noise is a
+  // few float epsilons of the coordinates' magnitude.
+  const double mag = std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+  const double noise = 16.0 * FLT_EPSILON * mag;
+  if (la <= noise * noise || lb <= noise * noise) return true;
   // Parallel or one vanishing derivative: the cross product is mostly rounding noise.
   return ln <= 1e-12 * la * lb || la <= 1e-14 * lb || lb <= 1e-14 * la;
 }
@@ -130,17 +139,17 @@ void SurfacePrimitive::split(const DiceContext& ctx,
   out.push_back(std::move(hi));
 }
 
-Imath::V3f SurfacePrimitive::normal_at(float s, float t, const Imath::V3f& dPds,
-                                       const Imath::V3f& dPdt) const {
+Imath::V3f SurfacePrimitive::normal_at(float s, float t, const Imath::V3f& P,
+                                       const Imath::V3f& dPds, const Imath::V3f& dPdt) const {
   Imath::V3f n = dPds.cross(dPdt);
-  if (!degenerate(n, dPds, dPdt)) return n;
+  if (!degenerate(n, dPds, dPdt, P)) return n;
   // A collapsed edge (sphere pole, cone apex, the teapot's lid): take the normal slightly
   // inside the piece, where the surface is regular, moving further in until it is.
   for (float step : {1e-4f, 1e-3f, 1e-2f, 1e-1f}) {
     Imath::V3f p, ds, dt;
     eval(s + (0.5f - s) * step, t + (0.5f - t) * step, &p, &ds, &dt);
     Imath::V3f m = ds.cross(dt);
-    if (!degenerate(m, ds, dt)) return m;
+    if (!degenerate(m, ds, dt, p)) return m;
   }
   Imath::V3f f = fallback_normal();
   if (f.length() > 0) return f;
@@ -171,7 +180,7 @@ Grid SurfacePrimitive::dice(int nu, int nv) const {
       const Imath::V3f ds = g.dPdu[k], dt = g.dPdv[k];
       g.dPdu[k] = ds * inv_su;
       g.dPdv[k] = dt * inv_sv;
-      const Imath::V3f n = normal_at(s, t, ds, dt) * nscale;
+      const Imath::V3f n = normal_at(s, t, g.P[k], ds, dt) * nscale;
       g.Ng[k] = n;
       g.N[k] = n;
       const float u = u0_ + s * su;

@@ -84,7 +84,8 @@ class SurfacePrimitive : public Primitive {
   Lattice lattice_;
 
  private:
-  Imath::V3f normal_at(float s, float t, const Imath::V3f& dPds, const Imath::V3f& dPdt) const;
+  Imath::V3f normal_at(float s, float t, const Imath::V3f& P, const Imath::V3f& dPds,
+                       const Imath::V3f& dPdt) const;
   void fill_vars(Grid& grid, int nu, int nv) const;
 
  protected:
