@@ -10,8 +10,9 @@ namespace {
 constexpr int kSamples = 5;  // per direction, for the size estimate
 
 // In double: squared lengths of large geometry would overflow a float.
-bool degenerate(const Imath::V3f& n, const Imath::V3f& a, const Imath::V3f& b,
-                const Imath::V3f& p) {
+// `ulps`: how many float epsilons of the coordinates a derivative must exceed to count.
+bool degenerate(const Imath::V3f& n, const Imath::V3f& a, const Imath::V3f& b, const Imath::V3f& p,
+                double ulps = 16) {
   const double la = Imath::V3d(a).length2(), lb = Imath::V3d(b).length2(),
                ln = Imath::V3d(n).length2();
   if (!(ln > 0) || !std::isfinite(ln)) return true;
@@ -20,7 +21,7 @@ bool degenerate(const Imath::V3f& n, const Imath::V3f& a, const Imath::V3f& b,
   // points anywhere. Bézier derivatives are differences of control points, so the noise is a
   // few float epsilons of the coordinates' magnitude.
   const double mag = std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
-  const double noise = 16.0 * FLT_EPSILON * mag;
+  const double noise = ulps * FLT_EPSILON * mag;
   if (la <= noise * noise || lb <= noise * noise) return true;
   // Parallel or one vanishing derivative: the cross product is mostly rounding noise.
   return ln <= 1e-12 * la * lb || la <= 1e-14 * lb || lb <= 1e-14 * la;
@@ -144,13 +145,18 @@ Imath::V3f SurfacePrimitive::normal_at(float s, float t, const Imath::V3f& P,
   Imath::V3f n = dPds.cross(dPdt);
   if (!degenerate(n, dPds, dPdt, P)) return n;
   // A collapsed edge (sphere pole, cone apex, the teapot's lid): take the normal slightly
-  // inside the piece, where the surface is regular, moving further in until it is.
-  for (float step : {1e-4f, 1e-3f, 1e-2f, 1e-1f}) {
+  // inside the piece, where the surface is regular, moving further in until the derivatives
+  // stand well clear of rounding noise (256 ulps: the normal is then good to about 1 %); a
+  // piece too small for that takes the first merely non-degenerate one.
+  Imath::V3f usable(0, 0, 0);
+  for (float step : {1e-4f, 1e-3f, 1e-2f, 1e-1f, 0.5f}) {
     Imath::V3f p, ds, dt;
     eval(s + (0.5f - s) * step, t + (0.5f - t) * step, &p, &ds, &dt);
     Imath::V3f m = ds.cross(dt);
-    if (!degenerate(m, ds, dt, p)) return m;
+    if (!degenerate(m, ds, dt, p, 256)) return m;
+    if (usable.length2() == 0 && !degenerate(m, ds, dt, p)) usable = m;
   }
+  if (usable.length2() > 0) return usable;
   Imath::V3f f = fallback_normal();
   if (f.length() > 0) return f;
   // Nothing better: face the camera, so shading stays finite.
