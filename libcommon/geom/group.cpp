@@ -1,7 +1,9 @@
 #include "geom/group.h"
 
 #include <algorithm>
+#include <set>
 #include <stdexcept>
+#include <utility>
 
 namespace geom {
 
@@ -35,8 +37,12 @@ Grid PrimitiveGroup::dice(int, int) const {
 
 void group_surfaces(std::vector<std::unique_ptr<Primitive>>& prims) {
   if (prims.size() < 2) return;
-  for (const auto& p : prims)
-    if (!dynamic_cast<const SurfacePrimitive*>(p.get())) return;
+  // Stitching between parts needs them on distinct cells of one lattice.
+  std::set<std::pair<int64_t, int64_t>> cells;
+  for (const auto& p : prims) {
+    const auto* s = dynamic_cast<const SurfacePrimitive*>(p.get());
+    if (!s || !cells.insert({s->lattice().u0, s->lattice().v0}).second) return;
+  }
   std::vector<std::unique_ptr<SurfacePrimitive>> parts;
   for (auto& p : prims) parts.emplace_back(static_cast<SurfacePrimitive*>(p.release()));
   prims.clear();

@@ -31,8 +31,9 @@ class PrimitiveGroup final : public Primitive {
   Imath::Box3f bound_;
 };
 
-// Replaces the primitives of one request by a single group when there are two or more and all
-// are surfaces; otherwise leaves `prims` as they are.
+// Replaces the primitives of one request by a single group when there are two or more, all
+// are surfaces and each sits on its own lattice cell (a PatchMesh's patches); otherwise leaves
+// `prims` as they are.
 void group_surfaces(std::vector<std::unique_ptr<Primitive>>& prims);
 
 }  // namespace geom

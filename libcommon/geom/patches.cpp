@@ -227,7 +227,9 @@ bool make_patches(const rib::Call& call, const PrimitiveAttributes& attrs, base:
       auto patch = std::make_unique<BezierPatch>(
           std::move(hull), shared, face_vars(*vars, info, face), float(pi) / nup,
           float(pi + 1) / nup, float(pj) / nvp, float(pj + 1) / nvp);
-      patch->set_lattice_cell(pi, pj);
+      // Cells of 2^40 lattice units: meshes up to 2^22 patches a side fit in int64 (larger
+      // ones keep one cell per patch and are not grouped, see group_surfaces).
+      if (nup < (1 << 22) && nvp < (1 << 22)) patch->set_lattice_cell(pi, pj);
       made.push_back(std::move(patch));
     }
   }

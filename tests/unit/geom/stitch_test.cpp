@@ -201,3 +201,16 @@ TEST(Stitch, CollapsedPatchRowHasTheLimitNormal) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Stitch, OnlyPartsOnDistinctCellsAreGrouped) {
+  // Two Polygon pieces share the default lattice cell: stitching them as neighbours would be
+  // wrong, so they stay separate primitives.
+  auto prims = build("PointsPolygons [3 3] [0 1 2 0 2 3] \"P\" [0 0 5 1 0 5 1 1 5 0 1 5]");
+  ASSERT_EQ(prims.size(), 2u);
+  geom::group_surfaces(prims);
+  EXPECT_EQ(prims.size(), 2u);
+}
+
+}  // namespace
