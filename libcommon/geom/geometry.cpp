@@ -110,29 +110,29 @@ struct Leaf {
   Decision decision;
 };
 
-// Depth first, lower halves first; split pieces are kept in `owned` until they are diced.
-void collect(const Primitive& prim, const DiceContext& ctx,
+// Depth first, lower halves first. Only the pieces to dice are kept (in `owned`); split and
+// culled pieces are freed as soon as their children are done. True when `prim` is a leaf.
+bool collect(const Primitive& prim, const DiceContext& ctx,
              std::vector<std::unique_ptr<Primitive>>& owned, std::vector<Leaf>& leaves,
              RefineStats& st) {
   const Decision d = decide(prim, ctx);
   switch (d.action) {
     case Action::cull:
       ++st.culled;
-      return;
+      return false;
     case Action::split: {
       ++st.splits;
       std::vector<std::unique_ptr<Primitive>> pieces;
       prim.split(ctx, pieces);
-      for (auto& piece : pieces) {
-        collect(*piece, ctx, owned, leaves, st);
-        owned.push_back(std::move(piece));
-      }
-      return;
+      for (auto& piece : pieces)
+        if (collect(*piece, ctx, owned, leaves, st)) owned.push_back(std::move(piece));
+      return false;
     }
     case Action::dice:
       leaves.push_back(Leaf{&prim, d});
-      return;
+      return true;
   }
+  return false;
 }
 
 int nearest_pow2(int n) {

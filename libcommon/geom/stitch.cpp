@@ -25,9 +25,24 @@ Stitcher::Stitcher(std::vector<StitchPiece> pieces, const SurfacePrimitive::Latt
     const SurfacePrimitive::Lattice& l = p.piece->lattice();
     const int64_t su = (l.u1 - l.u0) / std::max(p.nu, 1), sv = (l.v1 - l.v0) / std::max(p.nv, 1);
     const auto id = static_cast<uint32_t>(k);
-    for (int64_t u : {l.u0, l.u1}) u_lines_[u].push_back(Edge{l.v0, l.v1, sv, id});
-    for (int64_t v : {l.v0, l.v1}) v_lines_[v].push_back(Edge{l.u0, l.u1, su, id});
+    u_lines_[l.u0].starts.push_back(Edge{l.v0, l.v1, sv, id});
+    u_lines_[l.u1].ends.push_back(Edge{l.v0, l.v1, sv, id});
+    v_lines_[l.v0].starts.push_back(Edge{l.u0, l.u1, su, id});
+    v_lines_[l.v1].ends.push_back(Edge{l.u0, l.u1, su, id});
   }
+  auto by_start = [](const Edge& a, const Edge& b) { return a.a0 < b.a0; };
+  for (Lines* lines : {&u_lines_, &v_lines_})
+    for (auto& [line, l] : *lines) {
+      std::sort(l.starts.begin(), l.starts.end(), by_start);
+      std::sort(l.ends.begin(), l.ends.end(), by_start);
+    }
+}
+
+const std::vector<Stitcher::Edge>* Stitcher::side(const Lines& lines, int64_t line,
+                                                  bool starts) const {
+  auto it = lines.find(line);
+  if (it == lines.end()) return nullptr;
+  return starts ? &it->second.starts : &it->second.ends;
 }
 
 size_t Stitcher::stitch(size_t k, Grid& grid) const {
@@ -35,62 +50,63 @@ size_t Stitcher::stitch(size_t k, Grid& grid) const {
   if (grid.usize != p.nu + 1 || grid.vsize != p.nv + 1) return 0;
   const SurfacePrimitive::Lattice& l = p.piece->lattice();
   size_t moved = 0;
-  auto count = [&](auto&& f) {
-    const std::vector<Imath::V3f> old = grid.P;
-    f();
-    for (size_t i = 0; i < old.size(); ++i) moved += old[i] != grid.P[i] ? 1 : 0;
+  // Each edge meets the pieces on the other side of its line: those ending where it starts and
+  // starting where it ends; on a closed surface's seam also those at the opposite boundary.
+  auto run = [&](bool u_line, int64_t line, int fixed, bool at_start) {
+    const Lines& lines = u_line ? u_lines_ : v_lines_;
+    const int64_t lo = u_line ? extent_.u0 : extent_.v0, hi = u_line ? extent_.u1 : extent_.v1;
+    if (const auto* e = side(lines, line, !at_start))
+      moved += stitch_edge(k, grid, u_line, line, fixed, *e);
+    const bool closed = u_line ? closed_u_ : closed_v_;
+    if (closed && at_start && line == lo)
+      if (const auto* e = side(lines, hi, false))
+        moved += stitch_edge(k, grid, u_line, hi, fixed, *e);
+    if (closed && !at_start && line == hi)
+      if (const auto* e = side(lines, lo, true))
+        moved += stitch_edge(k, grid, u_line, lo, fixed, *e);
   };
-  count([&] {
-    stitch_edge(k, grid, true, l.u0, 0);
-    stitch_edge(k, grid, true, l.u1, p.nu);
-    stitch_edge(k, grid, false, l.v0, 0);
-    stitch_edge(k, grid, false, l.v1, p.nv);
-  });
+  run(true, l.u0, 0, true);
+  run(true, l.u1, p.nu, false);
+  run(false, l.v0, 0, true);
+  run(false, l.v1, p.nv, false);
   return moved;
 }
 
-void Stitcher::stitch_edge(size_t k, Grid& grid, bool u_line, int64_t line, int fixed) const {
+size_t Stitcher::stitch_edge(size_t k, Grid& grid, bool u_line, int64_t line, int fixed,
+                             const std::vector<Edge>& across) const {
   const StitchPiece& p = pieces_[k];
   const SurfacePrimitive::Lattice& l = p.piece->lattice();
   const int64_t a0 = u_line ? l.v0 : l.u0, a1 = u_line ? l.v1 : l.u1;
   const int n = u_line ? p.nv : p.nu;
-  if (n < 1 || (a1 - a0) % n != 0) return;
+  if (n < 1 || (a1 - a0) % n != 0 || across.empty()) return 0;
   const int64_t spacing = (a1 - a0) / n;
-  const Lines& lines = u_line ? u_lines_ : v_lines_;
-  const int64_t lo = u_line ? extent_.u0 : extent_.v0, hi = u_line ? extent_.u1 : extent_.v1;
-  const bool closed = u_line ? closed_u_ : closed_v_;
-  // The line itself and, on the lattice's outer boundary of a closed surface, the opposite
-  // boundary: the same curve across the seam.
-  const int64_t across = !closed ? line : (line == lo ? hi : (line == hi ? lo : line));
-  const int64_t candidates[2] = {line, across};
-  for (int c = 0; c < 2; ++c) {
-    if (c == 1 && candidates[1] == line) break;
-    auto it = lines.find(candidates[c]);
-    if (it == lines.end()) continue;
-    for (int j = 0; j <= n; ++j) {
-      const int64_t a = a0 + j * spacing;
-      for (const Edge& e : it->second) {
-        if (e.piece == k || e.spacing <= spacing || a < e.a0 || a > e.a1) continue;
-        if ((a - e.a0) % e.spacing == 0) continue;  // a vertex of the neighbour too
-        const int64_t aa = e.a0 + (a - e.a0) / e.spacing * e.spacing, ab = aa + e.spacing;
-        const SurfacePrimitive& nb = *pieces_[e.piece].piece;
-        const SurfacePrimitive::Lattice& m = nb.lattice();
-        // The neighbour's own local coordinates of its two vertices around `a`.
-        const int64_t n0 = u_line ? m.v0 : m.u0, n1 = u_line ? m.v1 : m.u1;
-        const int64_t f0 = u_line ? m.u0 : m.v0;
-        const float fixed_local = candidates[c] == f0 ? 0.0f : 1.0f;
-        const float ta = static_cast<float>(double(aa - n0) / double(n1 - n0));
-        const float tb = static_cast<float>(double(ab - n0) / double(n1 - n0));
-        const Imath::V3f pa = u_line ? nb.position(fixed_local, ta) : nb.position(ta, fixed_local);
-        const Imath::V3f pb = u_line ? nb.position(fixed_local, tb) : nb.position(tb, fixed_local);
-        const float w = static_cast<float>(double(a - aa) / double(ab - aa));
-        const Imath::V3f target = pa + (pb - pa) * w;
-        const size_t idx = u_line ? grid.index(fixed, j) : grid.index(j, fixed);
-        grid.P[idx] = target;
-        break;
-      }
-    }
+  size_t moved = 0;
+  for (int j = 0; j <= n; ++j) {
+    const int64_t a = a0 + j * spacing;
+    // The neighbour whose range holds `a`: the last one starting at or before it.
+    auto it = std::upper_bound(across.begin(), across.end(), a,
+                               [](int64_t v, const Edge& e) { return v < e.a0; });
+    if (it == across.begin()) continue;
+    const Edge& e = *(it - 1);
+    if (e.piece == k || e.spacing <= spacing || a > e.a1) continue;
+    if ((a - e.a0) % e.spacing == 0) continue;  // a vertex of the neighbour too
+    const int64_t aa = e.a0 + (a - e.a0) / e.spacing * e.spacing, ab = aa + e.spacing;
+    const SurfacePrimitive& nb = *pieces_[e.piece].piece;
+    const SurfacePrimitive::Lattice& m = nb.lattice();
+    // The neighbour's own local coordinates of its two vertices around `a`.
+    const int64_t n0 = u_line ? m.v0 : m.u0, n1 = u_line ? m.v1 : m.u1;
+    const int64_t f0 = u_line ? m.u0 : m.v0;
+    const float fixed_local = line == f0 ? 0.0f : 1.0f;
+    const float ta = static_cast<float>(double(aa - n0) / double(n1 - n0));
+    const float tb = static_cast<float>(double(ab - n0) / double(n1 - n0));
+    const Imath::V3f pa = u_line ? nb.position(fixed_local, ta) : nb.position(ta, fixed_local);
+    const Imath::V3f pb = u_line ? nb.position(fixed_local, tb) : nb.position(tb, fixed_local);
+    const float w = static_cast<float>(double(a - aa) / double(ab - aa));
+    const size_t idx = u_line ? grid.index(fixed, j) : grid.index(j, fixed);
+    grid.P[idx] = pa + (pb - pa) * w;
+    ++moved;
   }
+  return moved;
 }
 
 }  // namespace geom

@@ -43,10 +43,18 @@ class Stitcher {
     int64_t a0, a1, spacing;
     uint32_t piece;
   };
-  // Lines u = const (ranges along v) and v = const (ranges along u).
-  using Lines = std::map<int64_t, std::vector<Edge>>;
+  // For each lattice line, the edges of the pieces that start there (their u0 or v0 is the line)
+  // and of those that end there, each list sorted by a0: on one side of a line the pieces do not
+  // overlap, so the neighbour across an edge is found by binary search.
+  struct Line {
+    std::vector<Edge> starts, ends;
+  };
+  using Lines = std::map<int64_t, Line>;
 
-  void stitch_edge(size_t k, Grid& grid, bool u_line, int64_t line, int fixed_index) const;
+  // Stitches one edge of piece k against `across` (the other side's edges); returns moves.
+  size_t stitch_edge(size_t k, Grid& grid, bool u_line, int64_t line, int fixed_index,
+                     const std::vector<Edge>& across) const;
+  const std::vector<Edge>* side(const Lines& lines, int64_t line, bool starts) const;
 
   std::vector<StitchPiece> pieces_;
   Lines u_lines_, v_lines_;
