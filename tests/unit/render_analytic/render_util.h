@@ -8,8 +8,10 @@
 #include <unistd.h>
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -22,6 +24,8 @@ namespace render_test {
 
 struct Rendered {
   std::filesystem::path dir;  // where the RIB and its displays live
+  // Removes `dir` when the last copy goes (unless RIBKIT_KEEP_TEST_OUTPUT is set).
+  std::shared_ptr<void> cleanup;
   std::vector<reyes::FrameStats> frames;
   std::vector<base::Diagnostic> messages;
   size_t errors = 0;
@@ -55,6 +59,13 @@ inline std::filesystem::path fresh_dir(const std::string& stem) {
 inline Rendered render_rib(const std::string& stem, std::string rib, int threads = 2) {
   Rendered r;
   r.dir = fresh_dir(stem);
+  if (!std::getenv("RIBKIT_KEEP_TEST_OUTPUT")) {
+    const std::filesystem::path dir = r.dir;
+    r.cleanup = std::shared_ptr<void>(nullptr, [dir](void*) {
+      std::error_code ec;
+      std::filesystem::remove_all(dir, ec);
+    });
+  }
   for (size_t at = rib.find("%DIR%"); at != std::string::npos; at = rib.find("%DIR%", at))
     rib.replace(at, 5, r.dir.string());
   const std::string scene = (r.dir / "scene.rib").string();
