@@ -1,6 +1,7 @@
 #include "geom/surface.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 
 namespace geom {
@@ -9,10 +10,19 @@ namespace {
 constexpr int kSamples = 5;  // per direction, for the size estimate
 
 // In double: squared lengths of large geometry would overflow a float.
-bool degenerate(const Imath::V3f& n, const Imath::V3f& a, const Imath::V3f& b) {
+// `ulps`: how many float epsilons of the coordinates a derivative must exceed to count.
+bool degenerate(const Imath::V3f& n, const Imath::V3f& a, const Imath::V3f& b, const Imath::V3f& p,
+                double ulps = 16) {
   const double la = Imath::V3d(a).length2(), lb = Imath::V3d(b).length2(),
                ln = Imath::V3d(n).length2();
   if (!(ln > 0) || !std::isfinite(ln)) return true;
+  // A derivative no longer than the rounding of the position it was computed from is noise
+  // (a collapsed row split by de Casteljau keeps differences of a few ulps): its cross product
+  // points anywhere. Bézier derivatives are differences of control points, so the noise is a
+  // few float epsilons of the coordinates' magnitude.
+  const double mag = std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+  const double noise = ulps * FLT_EPSILON * mag;
+  if (la <= noise * noise || lb <= noise * noise) return true;
   // Parallel or one vanishing derivative: the cross product is mostly rounding noise.
   return ln <= 1e-12 * la * lb || la <= 1e-14 * lb || lb <= 1e-14 * la;
 }
@@ -116,9 +126,11 @@ void SurfacePrimitive::split(const DiceContext& ctx,
   if (along_u) {
     const float mid = 0.5f * (u0_ + u1_);
     lo->u1_ = hi->u0_ = mid;
+    lo->lattice_.u1 = hi->lattice_.u0 = lattice_.u0 + (lattice_.u1 - lattice_.u0) / 2;
   } else {
     const float mid = 0.5f * (v0_ + v1_);
     lo->v1_ = hi->v0_ = mid;
+    lo->lattice_.v1 = hi->lattice_.v0 = lattice_.v0 + (lattice_.v1 - lattice_.v0) / 2;
   }
   for (SurfacePrimitive* p : {lo.get(), hi.get()}) {
     p->depth_ = depth_ + 1;
@@ -128,18 +140,23 @@ void SurfacePrimitive::split(const DiceContext& ctx,
   out.push_back(std::move(hi));
 }
 
-Imath::V3f SurfacePrimitive::normal_at(float s, float t, const Imath::V3f& dPds,
-                                       const Imath::V3f& dPdt) const {
+Imath::V3f SurfacePrimitive::normal_at(float s, float t, const Imath::V3f& P,
+                                       const Imath::V3f& dPds, const Imath::V3f& dPdt) const {
   Imath::V3f n = dPds.cross(dPdt);
-  if (!degenerate(n, dPds, dPdt)) return n;
+  if (!degenerate(n, dPds, dPdt, P)) return n;
   // A collapsed edge (sphere pole, cone apex, the teapot's lid): take the normal slightly
-  // inside the piece, where the surface is regular, moving further in until it is.
-  for (float step : {1e-4f, 1e-3f, 1e-2f, 1e-1f}) {
+  // inside the piece, where the surface is regular, moving further in until the derivatives
+  // stand well clear of rounding noise (256 ulps: the normal is then good to about 1 %); a
+  // piece too small for that takes the first merely non-degenerate one.
+  Imath::V3f usable(0, 0, 0);
+  for (float step : {1e-4f, 1e-3f, 1e-2f, 1e-1f, 0.5f}) {
     Imath::V3f p, ds, dt;
     eval(s + (0.5f - s) * step, t + (0.5f - t) * step, &p, &ds, &dt);
     Imath::V3f m = ds.cross(dt);
-    if (!degenerate(m, ds, dt)) return m;
+    if (!degenerate(m, ds, dt, p, 256)) return m;
+    if (usable.length2() == 0 && !degenerate(m, ds, dt, p)) usable = m;
   }
+  if (usable.length2() > 0) return usable;
   Imath::V3f f = fallback_normal();
   if (f.length() > 0) return f;
   // Nothing better: face the camera, so shading stays finite.
@@ -169,7 +186,7 @@ Grid SurfacePrimitive::dice(int nu, int nv) const {
       const Imath::V3f ds = g.dPdu[k], dt = g.dPdv[k];
       g.dPdu[k] = ds * inv_su;
       g.dPdv[k] = dt * inv_sv;
-      const Imath::V3f n = normal_at(s, t, ds, dt) * nscale;
+      const Imath::V3f n = normal_at(s, t, g.P[k], ds, dt) * nscale;
       g.Ng[k] = n;
       g.N[k] = n;
       const float u = u0_ + s * su;
