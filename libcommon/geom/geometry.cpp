@@ -159,22 +159,32 @@ void power_of_two_rates(const DiceContext& ctx, Decision& d) {
 
 }  // namespace
 
-void refine(const Primitive& prim, const DiceContext& ctx,
-            const std::function<void(Grid&&, const Primitive&, const Decision&)>& sink,
-            RefineStats* stats) {
+RefinePlan::RefinePlan() = default;
+RefinePlan::~RefinePlan() = default;
+RefinePlan::RefinePlan(RefinePlan&&) noexcept = default;
+RefinePlan& RefinePlan::operator=(RefinePlan&&) noexcept = default;
+
+size_t RefinePlan::stitch(size_t k, Grid& grid) const {
+  if (!stitcher_ || k >= piece_of_.size() || piece_of_[k] == SIZE_MAX) return 0;
+  return stitcher_->stitch(piece_of_[k], grid);
+}
+
+RefinePlan plan_refinement(const Primitive& prim, const DiceContext& ctx, RefineStats* stats) {
   RefineStats local;
   RefineStats& st = stats ? *stats : local;
-  std::vector<std::unique_ptr<Primitive>> owned;
+  RefinePlan plan;
   std::vector<Leaf> leaves;
-  collect(prim, ctx, owned, leaves, st);
+  collect(prim, ctx, plan.owned_, leaves, st);
   std::vector<StitchPiece> pieces;
-  std::vector<size_t> piece_of(leaves.size(), SIZE_MAX);
+  plan.piece_of_.assign(leaves.size(), SIZE_MAX);
+  plan.leaves.reserve(leaves.size());
   for (size_t k = 0; k < leaves.size(); ++k) {
     power_of_two_rates(ctx, leaves[k].decision);
     if (const auto* s = dynamic_cast<const SurfacePrimitive*>(leaves[k].prim)) {
-      piece_of[k] = pieces.size();
+      plan.piece_of_[k] = pieces.size();
       pieces.push_back(StitchPiece{s, leaves[k].decision.nu, leaves[k].decision.nv});
     }
+    plan.leaves.push_back(RefinePlan::Leaf{leaves[k].prim, leaves[k].decision});
   }
   // Seams are stitched only for one closed surface; a group's parts (a periodic PatchMesh) are
   // stitched between each other but not across the mesh's wrap.
@@ -184,15 +194,25 @@ void refine(const Primitive& prim, const DiceContext& ctx,
     Stitcher::closure(*root, &closed_u, &closed_v);
     extent = root->lattice();
   }
-  const Stitcher stitcher(std::move(pieces), extent, closed_u, closed_v);
-  for (size_t k = 0; k < leaves.size(); ++k) {
-    const Decision& d = leaves[k].decision;
+  if (!pieces.empty())
+    plan.stitcher_ = std::make_unique<Stitcher>(std::move(pieces), extent, closed_u, closed_v);
+  return plan;
+}
+
+void refine(const Primitive& prim, const DiceContext& ctx,
+            const std::function<void(Grid&&, const Primitive&, const Decision&)>& sink,
+            RefineStats* stats) {
+  RefineStats local;
+  RefineStats& st = stats ? *stats : local;
+  const RefinePlan plan = plan_refinement(prim, ctx, &st);
+  for (size_t k = 0; k < plan.leaves.size(); ++k) {
+    const Decision& d = plan.leaves[k].decision;
     ++st.grids;
     st.micropolygons += static_cast<size_t>(d.nu) * static_cast<size_t>(d.nv);
     if (d.crosses_near) ++st.crossing_near;
-    Grid g = leaves[k].prim->dice(d.nu, d.nv);
-    if (piece_of[k] != SIZE_MAX) st.stitched_vertices += stitcher.stitch(piece_of[k], g);
-    sink(std::move(g), *leaves[k].prim, d);
+    Grid g = plan.leaves[k].prim->dice(d.nu, d.nv);
+    st.stitched_vertices += plan.stitch(k, g);
+    sink(std::move(g), *plan.leaves[k].prim, d);
   }
 }
 

@@ -126,4 +126,36 @@ void refine(const Primitive& prim, const DiceContext& ctx,
             const std::function<void(Grid&&, const Primitive&, const Decision&)>& sink,
             RefineStats* stats = nullptr);
 
+// refine() in two halves, for a renderer that dices pieces later and elsewhere (bucket by
+// bucket): plan_refinement() splits and culls `prim` completely (no dicing) and fixes each
+// leaf's power-of-two rates; stitch() then closes leaf k's T-junctions once it is diced at
+// leaves[k].decision's rates. Leaves point at `prim` itself or at pieces the plan owns, so the
+// plan (and `prim`) must outlive every use of its leaves. stitch() may be called concurrently.
+class Stitcher;
+struct RefinePlan {
+  struct Leaf {
+    const Primitive* prim = nullptr;
+    Decision decision;  // action dice, with the rates actually used
+  };
+  std::vector<Leaf> leaves;  // depth first, lower halves first (refine()'s order)
+
+  RefinePlan();
+  ~RefinePlan();
+  RefinePlan(RefinePlan&&) noexcept;
+  RefinePlan& operator=(RefinePlan&&) noexcept;
+  // Moves the boundary vertices of `grid` (diced from leaves[k]) onto coarser neighbours'
+  // edges; returns how many moved (0 for pieces that are not parametric surfaces).
+  size_t stitch(size_t k, Grid& grid) const;
+
+ private:
+  friend RefinePlan plan_refinement(const Primitive&, const DiceContext&, RefineStats*);
+  std::vector<std::unique_ptr<Primitive>> owned_;
+  std::vector<size_t> piece_of_;  // leaf → stitcher piece, SIZE_MAX for none
+  std::unique_ptr<Stitcher> stitcher_;
+};
+
+// Counts culls and splits into `stats` (not grids: those are counted when diced).
+RefinePlan plan_refinement(const Primitive& prim, const DiceContext& ctx,
+                           RefineStats* stats = nullptr);
+
 }  // namespace geom

@@ -82,7 +82,10 @@ bool key_less(uint32_t item_a, const Path& a, uint32_t item_b, const Path& b) {
 
 struct Piece {
   const geom::Primitive* prim = nullptr;
-  std::shared_ptr<const geom::Primitive> owned;  // split pieces; originals belong to the items
+  // Set once the item is planned (geom::plan_refinement): this piece is plan->leaves[leaf],
+  // diced at its rates and stitched to its neighbours. The plan owns the piece.
+  std::shared_ptr<const geom::RefinePlan> plan;
+  uint32_t leaf = 0;
   uint32_t item = 0;
   Path path;
   std::optional<BucketSpan> span;
@@ -489,72 +492,71 @@ class Run {
       return;
     }
     const PipelineItem& item = items_[p.item];
-    const geom::Decision d = geom::decide(*p.prim, item.dice);
-    switch (d.action) {
-      case geom::Action::cull:
-        ++r.counts.culled;
-        return;
-      case geom::Action::split: {
-        ++r.counts.splits;
-        std::vector<std::unique_ptr<geom::Primitive>> kids;
-        p.prim->split(item.dice, kids);
-        for (size_t k = 0; k < kids.size(); ++k) {
-          Piece c;
-          c.owned = std::shared_ptr<const geom::Primitive>(std::move(kids[k]));
-          c.prim = c.owned.get();
-          c.item = p.item;
-          c.path = p.path;
-          c.path.push_back(static_cast<uint32_t>(k));
-          locate(c, item.dice, renderer_);
-          c.forwarded = p.forwarded;
-          const int next = c.span ? next_bucket_in(*c.span, buckets_x_, f) : f;
-          if (next == f) {
-            r.here.push_back(std::move(c));
-          } else if (next > f) {
-            r.later.emplace_back(next, std::move(c));
-          } else if (c.forwarded) {
-            ++r.counts.occlusion_culled;  // only in buckets where its parent was hidden
-          } else {
-            ++r.counts.late_grids;
-          }
+    if (!p.plan) {
+      // The whole primitive is split up front (no dicing: cheap), so that every piece's rates
+      // are known before any is diced and T-junctions between pieces can be stitched.
+      geom::RefineStats rs;
+      auto plan =
+          std::make_shared<geom::RefinePlan>(geom::plan_refinement(*p.prim, item.dice, &rs));
+      r.counts.culled += rs.culled;
+      r.counts.splits += rs.splits;
+      for (size_t k = 0; k < plan->leaves.size(); ++k) {
+        Piece c;
+        c.prim = plan->leaves[k].prim;
+        c.plan = plan;
+        c.leaf = static_cast<uint32_t>(k);
+        c.item = p.item;
+        c.path = p.path;
+        c.path.push_back(static_cast<uint32_t>(k));
+        locate(c, item.dice, renderer_);
+        c.forwarded = p.forwarded;
+        const int next = c.span ? next_bucket_in(*c.span, buckets_x_, f) : f;
+        if (next == f) {
+          r.here.push_back(std::move(c));
+        } else if (next > f) {
+          r.later.emplace_back(next, std::move(c));
+        } else if (c.forwarded) {
+          ++r.counts.occlusion_culled;  // only in buckets where its parent was hidden
+        } else {
+          ++r.counts.late_grids;
         }
-        return;
       }
-      case geom::Action::dice: {
-        ++r.counts.grids;
-        r.counts.micropolygons += static_cast<uint64_t>(d.nu) * static_cast<uint64_t>(d.nv);
-        if (d.crosses_near) ++r.counts.crossing_near;
-        uint64_t seed = hash_mix(settings_.seed, p.item);
-        for (uint32_t k : p.path) seed = hash_mix(seed, k);
-        auto out = std::make_unique<GridOutput>();
-        base::Diagnostics diag(out->sink);
-        geom::Grid diced = p.prim->dice(d.nu, d.nv);
-        r.counts.shaded_points += diced.size();
-        std::optional<ShadedGrid> g = shade_(p.item, seed, std::move(diced), d, diag, *out);
-        if (g) {
-          ++r.counts.shaded_grids;
-          const std::string why = g->check();
-          if (!why.empty()) {
-            std::string msg = "render: grid dropped: ";
-            msg += why;
-            diag.error(base::ErrorCode::bug, item.loc, std::move(msg));
-          } else if (std::optional<BucketSpan> span = renderer_.span_of(*g)) {
-            auto rec = std::make_unique<GridRec>();
-            rec->bytes = grid_bytes(*g);
-            rec->grid = std::make_unique<ShadedGrid>(std::move(*g));
-            rec->item = p.item;
-            rec->path = p.path;
-            rec->span = *span;
-            rec->forwarded = p.forwarded;
-            describe(*rec);
-            r.grids.push_back(std::move(rec));
-          }
-        }
-        if (!out->sink.messages.empty() || !out->printed.empty())
-          r.outputs.push_back(Output{p.item, std::move(p.path), std::move(out)});
-        return;
+      return;
+    }
+    const geom::Decision d = p.plan->leaves[p.leaf].decision;
+    // A planned leaf is always diced (plan_refinement culled and split already).
+    ++r.counts.grids;
+    r.counts.micropolygons += static_cast<uint64_t>(d.nu) * static_cast<uint64_t>(d.nv);
+    if (d.crosses_near) ++r.counts.crossing_near;
+    uint64_t seed = hash_mix(settings_.seed, p.item);
+    for (uint32_t k : p.path) seed = hash_mix(seed, k);
+    auto out = std::make_unique<GridOutput>();
+    base::Diagnostics diag(out->sink);
+    geom::Grid diced = p.prim->dice(d.nu, d.nv);
+    r.counts.stitched_vertices += p.plan->stitch(p.leaf, diced);
+    r.counts.shaded_points += diced.size();
+    std::optional<ShadedGrid> g = shade_(p.item, seed, std::move(diced), d, diag, *out);
+    if (g) {
+      ++r.counts.shaded_grids;
+      const std::string why = g->check();
+      if (!why.empty()) {
+        std::string msg = "render: grid dropped: ";
+        msg += why;
+        diag.error(base::ErrorCode::bug, item.loc, std::move(msg));
+      } else if (std::optional<BucketSpan> span = renderer_.span_of(*g)) {
+        auto rec = std::make_unique<GridRec>();
+        rec->bytes = grid_bytes(*g);
+        rec->grid = std::make_unique<ShadedGrid>(std::move(*g));
+        rec->item = p.item;
+        rec->path = p.path;
+        rec->span = *span;
+        rec->forwarded = p.forwarded;
+        describe(*rec);
+        r.grids.push_back(std::move(rec));
       }
     }
+    if (!out->sink.messages.empty() || !out->printed.empty())
+      r.outputs.push_back(Output{p.item, std::move(p.path), std::move(out)});
   }
 
   // With the lock held: hands a step's results to the buckets.
@@ -597,6 +599,7 @@ class Run {
     stats_.occlusion_culled += c.occlusion_culled;
     stats_.occlusion_forwarded += c.occlusion_forwarded;
     stats_.late_grids += c.late_grids;
+    stats_.stitched_vertices += c.stitched_vertices;
   }
 
  private:

@@ -60,6 +60,7 @@ std::string stats_json(const std::vector<FrameStats>& frames, double seconds_tot
     field("occlusion_tests", f.occlusion_tests);
     field("late_grids", f.late_grids);
     field("splits", f.splits);
+    field("stitched_vertices", f.stitched_vertices);
     field("grids", f.grids);
     field("micropolygons", f.micropolygons);
     field("shaded_points", f.shaded_points);

@@ -579,6 +579,7 @@ void SceneBuilder::Impl::render_world() {
   progress.finish();
   stats.culled_primitives = pstats.culled;
   stats.splits = pstats.splits;
+  stats.stitched_vertices = pstats.stitched_vertices;
   stats.grids = pstats.grids;
   stats.micropolygons = pstats.micropolygons;
   stats.occlusion_culled = pstats.occlusion_culled;

@@ -46,6 +46,7 @@ struct FrameStats {
   size_t peak_grid_bytes = 0;           // the most memory live shaded grids held at once
   size_t total_grid_bytes = 0;          // the memory of all shaded grids together
   uint64_t splits = 0;
+  uint64_t stitched_vertices = 0;  // grid boundary vertices moved to close cracks
   uint64_t grids = 0;
   uint64_t micropolygons = 0;
   uint64_t shaded_points = 0;
