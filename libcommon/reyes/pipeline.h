@@ -53,7 +53,7 @@ struct PipelineStats {
   uint64_t grids = 0;  // grids diced
   uint64_t micropolygons = 0;
   uint64_t crossing_near = 0;
-  uint64_t stitched_vertices = 0;  // grid boundary vertices moved onto a coarser neighbour
+  uint64_t stitched_vertices = 0;    // grid boundary vertices moved onto a coarser neighbour
   uint64_t shaded_grids = 0;         // grids the shading function returned
   uint64_t shaded_points = 0;        // vertices of the grids handed to it
   uint64_t occlusion_culled = 0;     // pieces dropped unshaded: hidden in every bucket they touch
