@@ -24,3 +24,18 @@ target_link_libraries(common PUBLIC ZLIB::ZLIB PkgConfig::OIIO Imath::Imath Thre
 if(TARGET CLI11::CLI11)
   target_link_libraries(common PUBLIC CLI11::CLI11)
 endif()
+
+# view/: the X11 image window of imgview (Xlib from Debian's libx11-dev), a library of its own so
+# that no other tool links libX11. Without X11 imgview shows the terminal preview only.
+find_package(X11)
+file(GLOB view_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/view/*.cpp)
+if(NOT X11_FOUND)
+  list(FILTER view_sources EXCLUDE REGEX "/window\\.cpp$")
+endif()
+add_library(common_view STATIC ${view_sources})
+target_link_libraries(common_view PUBLIC common)
+target_compile_options(common_view PRIVATE ${RIBKIT_WARNINGS})
+if(X11_FOUND)
+  target_link_libraries(common_view PRIVATE X11::X11)
+  target_compile_definitions(common_view PUBLIC RIBKIT_HAVE_X11=1)
+endif()

@@ -18,3 +18,8 @@ if(TARGET ribfilter)
   endforeach()
   target_compile_definitions(ribfilter PRIVATE RIBKIT_BUILTIN_SHADERS="${builtin_shader_names}")
 endif()
+
+# imgview's window (libcommon/view/) is linked by imgview alone.
+if(TARGET imgview)
+  target_link_libraries(imgview PRIVATE common_view)
+endif()

@@ -3,6 +3,7 @@
 # colours): a red-over-blue image shows red cells above blue cells at the terminal's width.
 #   tests/tools/imgview_preview.sh BIN_DIR SOURCE_DIR
 set -u
+unset DISPLAY  # the terminal preview, not the window
 bin=$(cd "$1" && pwd)
 imgview=$bin/imgview
 source "$(dirname "${BASH_SOURCE[0]}")/check.bash"

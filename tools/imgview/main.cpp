@@ -1,4 +1,6 @@
-// imgview: compare images (diff), show what files hold (info) and make contact sheets (--montage).
+// imgview: compare images (diff), show what files hold (info), make contact sheets (--montage),
+// and show images: in a window (libcommon/view) when $DISPLAY is set, else in the terminal.
+#include <fcntl.h>
 #include <sys/ioctl.h>
 #include <unistd.h>
 
@@ -16,6 +18,7 @@
 #include "image/report.h"
 #include "image/ssim.h"
 #include "image/terminal_preview.h"
+#include "view/window.h"
 
 namespace {
 
@@ -132,6 +135,54 @@ int run_preview(const std::vector<std::string>& files, int columns) {
   return status;
 }
 
+// True when the images are shown in a window; false (with the reason on stderr unless there is
+// simply no $DISPLAY) when the terminal preview must do.
+bool have_display() {
+#ifdef RIBKIT_HAVE_X11
+  const char* d = std::getenv("DISPLAY");
+  return d && *d;
+#else
+  return false;
+#endif
+}
+
+int run_window(const std::vector<std::string>& files, int stream_fd, bool* no_window) {
+  base::StreamSink sink(std::cerr);
+  base::Diagnostics diag(sink);
+  view::ViewerOptions o;
+  o.files = files;
+  o.stream_fd = stream_fd;
+#ifdef RIBKIT_HAVE_X11
+  if (view::run_viewer(o, diag)) return diag.has_errors() ? app::kDataError : app::kOk;
+#else
+  (void)diag;
+#endif
+  *no_window = true;
+  return app::kUsage;
+}
+
+// imgview --framebuffer SOURCE: the window of a render's framebuffer display.
+int run_framebuffer(const std::string& source) {
+  int fd = STDIN_FILENO;
+  if (source != "-") {
+    fd = ::open(source.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) {
+      std::cerr << "imgview: cannot open " << source << "\n";
+      return app::kUsage;
+    }
+  }
+  if (!have_display()) {
+    std::cerr << "imgview: --framebuffer needs an X display ($DISPLAY is not set"
+#ifndef RIBKIT_HAVE_X11
+                 " and this imgview was built without X11"
+#endif
+                 ")\n";
+    return app::kUsage;
+  }
+  bool no_window = false;
+  return run_window({}, fd, &no_window);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -184,6 +235,11 @@ int main(int argc, char** argv) {
   int columns = 0;
   cli.add_option("--columns", columns, "preview width in characters (default: the terminal's)")
       ->check(CLI::Range(1, 1000));
+  bool terminal = false;
+  cli.add_flag("--terminal", terminal, "preview in the terminal even when $DISPLAY is set");
+  std::string framebuffer;
+  cli.add_option("--framebuffer", framebuffer,
+                 "show a framebuffer stream (render's Display \"framebuffer\"; - for stdin)");
   cli.add_option("files", montage_files, "images to preview, or for --montage");
 
   return app::run(cli, argc, argv, [&] {
@@ -196,7 +252,16 @@ int main(int argc, char** argv) {
       }
       return run_montage(montage_out, montage_files, montage_height);
     }
-    if (!montage_files.empty()) return run_preview(montage_files, columns);
+    if (!framebuffer.empty()) return run_framebuffer(framebuffer);
+    if (!montage_files.empty()) {
+      if (!terminal && have_display()) {
+        bool no_window = false;
+        const int status = run_window(montage_files, -1, &no_window);
+        if (!no_window) return status;
+        std::cerr << "imgview: no window; showing the images in the terminal\n";
+      }
+      return run_preview(montage_files, columns);
+    }
     std::cerr << "imgview: nothing to do; use diff, info, --montage or name images to preview\n"
                  "Run with --help for more information.\n";
     return int{app::kUsage};
