@@ -16,6 +16,7 @@
 #include "math/transform.h"
 #include "reyes/display.h"
 #include "reyes/framebuffer.h"
+#include "reyes/framebuffer_display.h"
 #include "reyes/output.h"
 #include "reyes/render_services.h"
 #include "shading/front/compiler.h"
@@ -504,7 +505,25 @@ void SceneBuilder::Impl::render_world() {
   stats.seconds_dice_shade = seconds_since(start);
 
   const auto hide_start = Clock::now();
-  renderer.render();
+  // Framebuffer displays: each finished bucket goes to an imgview window as well as, at the end,
+  // to the file (reyes/framebuffer_display.h); the buckets use the options' exposure and
+  // quantizers, the final frame (live.finish below) is exactly the file's.
+  std::vector<DisplaySpec> live_specs;
+  for (const state::Display& d : opt.displays) {
+    live_specs.push_back(DisplaySpec::from_request(d.name, d.type, d.mode));
+    live_specs.back().loc = d.loc;
+  }
+  OutputSettings preview;
+  preview.gain = opt.gain;
+  preview.gamma = opt.gamma;
+  preview.color = quantizer(opt.color_quantizer);
+  preview.depth = quantizer(opt.depth_quantizer);
+  preview.seed = static_cast<uint64_t>(stats.frame);
+  LiveDisplays live(live_specs, renderer.window(), rs.hider.aovs, preview, diag,
+                    [&](const DisplaySpec& d, const std::string& why) {
+                      warn_once("framebuffer", base::ErrorCode::system, d.loc, why);
+                    });
+  renderer.render(live.callback());
   stats.seconds_hide = seconds_since(hide_start);
   stats.sample_hits = renderer.stats().hider.sample_hits;
 
@@ -545,6 +564,7 @@ void SceneBuilder::Impl::render_world() {
   matrices.world_to_screen = to_array(cam.world_to_camera * cam.camera_to_screen);
   stats.displays_written =
       write_displays(renderer.framebuffer(), specs, os, rs.hider.aovs, matrices, diag);
+  live.finish(renderer.framebuffer(), os);  // framebuffer displays: the final frame, then end
   stats.seconds_output = seconds_since(out_start);
   frames.push_back(stats);
 }

@@ -8,6 +8,7 @@
 //   x11probe key WIN KEYSYM        send a key press and release (XSendEvent), e.g. plus, q, E
 //   x11probe button WIN N X Y      send a button press and release at (X, Y) (4/5: wheel)
 //   x11probe motion WIN X Y        send a pointer motion to (X, Y)
+//   x11probe drag WIN X0 Y0 X1 Y1  press button 1 at (X0, Y0), move to (X1, Y1), release there
 // Exit 0 on success, 1 when the window is not found or a request fails, 2 on usage errors.
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
@@ -127,7 +128,8 @@ void send_key(Display* dpy, Window w, const char* name) {
   XSendEvent(dpy, w, True, KeyReleaseMask, reinterpret_cast<XEvent*>(&e));
 }
 
-void send_button(Display* dpy, Window w, unsigned button, int x, int y) {
+void send_button(Display* dpy, Window w, unsigned button, int x, int y, bool press = true,
+                 bool release = true) {
   XButtonEvent e{};
   e.display = dpy;
   e.window = w;
@@ -137,10 +139,14 @@ void send_button(Display* dpy, Window w, unsigned button, int x, int y) {
   e.y = e.y_root = y;
   e.same_screen = True;
   e.button = button;
-  e.type = ButtonPress;
-  XSendEvent(dpy, w, True, ButtonPressMask, reinterpret_cast<XEvent*>(&e));
-  e.type = ButtonRelease;
-  XSendEvent(dpy, w, True, ButtonReleaseMask, reinterpret_cast<XEvent*>(&e));
+  if (press) {
+    e.type = ButtonPress;
+    XSendEvent(dpy, w, True, ButtonPressMask, reinterpret_cast<XEvent*>(&e));
+  }
+  if (release) {
+    e.type = ButtonRelease;
+    XSendEvent(dpy, w, True, ButtonReleaseMask, reinterpret_cast<XEvent*>(&e));
+  }
 }
 
 void send_motion(Display* dpy, Window w, int x, int y) {
@@ -226,6 +232,12 @@ int main(int argc, char** argv) {
                 std::atoi(argv[5]));
   } else if (cmd == "motion" && argc == 5) {
     send_motion(dpy, w, std::atoi(argv[3]), std::atoi(argv[4]));
+  } else if (cmd == "drag" && argc == 7) {
+    const int x0 = std::atoi(argv[3]), y0 = std::atoi(argv[4]);
+    const int x1 = std::atoi(argv[5]), y1 = std::atoi(argv[6]);
+    send_button(dpy, w, 1, x0, y0, true, false);
+    send_motion(dpy, w, x1, y1);
+    send_button(dpy, w, 1, x1, y1, false, true);
   } else {
     XCloseDisplay(dpy);
     return usage();
