@@ -155,6 +155,12 @@ std::optional<Message> Decoder::next() {
   if (ended_) return fail("a message after the end message");
   if (length > kMaxPayload) return fail("message length " + std::to_string(length) + " too large");
   if (type != kHeader && !header_) return fail("the first message must be the header");
+  // Only pixels messages can be large, and their length is checked against their rectangle.
+  constexpr uint32_t kMaxHeader = 20 + kMaxChannels * (4 + 256) + 4 + kMaxNameBytes;
+  if (type == kHeader && length > kMaxHeader)
+    return fail("header message of " + std::to_string(length) + " bytes (at most " +
+                std::to_string(kMaxHeader) + ")");
+  if (type == kEnd && length != 4) return fail("malformed end message");
   if (type == kHeader && header_) return fail("a second header (one image per stream)");
   if (type == kPixels) {
     // Check the claimed length before waiting for (and buffering) that many bytes.

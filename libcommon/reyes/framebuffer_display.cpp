@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -170,7 +171,14 @@ void LiveDisplay::send(const Framebuffer& fb, const PixelRect& rect) {
 void LiveDisplay::finish(const Framebuffer& fb, const OutputSettings& settings) {
   if (fd_ < 0) return;
   const PixelRect r = window_.intersect(fb.window);
-  if (!r.empty()) send_rect(reyes::finish(fb, settings, r), settings, r);
+  // In bands of rows, so that no message of a huge frame nears the protocol's length limit.
+  const size_t row_bytes = static_cast<size_t>(r.width()) * 4 * 64;  // at most 64 channels
+  const int band =
+      static_cast<int>(std::max<size_t>(1, (size_t{64} << 20) / std::max<size_t>(row_bytes, 1)));
+  for (int y = r.y0; y < r.y1 && fd_ >= 0; y += band) {
+    const PixelRect part{r.x0, y, r.x1, std::min(r.y1, y + band)};
+    send_rect(reyes::finish(fb, settings, part), settings, part);
+  }
   if (write_all(image::fbp::encode_end(image::fbp::EndStatus::complete))) ended_ = true;
   ::shutdown(fd_, SHUT_WR);
 }

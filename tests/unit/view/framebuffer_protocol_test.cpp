@@ -114,6 +114,10 @@ TEST(FramebufferProtocol, ViolationsAreErrorsWithTheOffset) {
   h = small_header();
   h.width = 70000;
   EXPECT_NE(decode(start + fbp::encode_header(h)).error().find("out of range"), std::string::npos);
+  // A header claiming a huge length is refused before its bytes arrive.
+  EXPECT_NE(
+      decode(start + std::string("\x01\0\0\0\0\0\0\x10", 8)).error().find("header message of"),
+      std::string::npos);
   // An incomplete stream is not an error, just not finished.
   d = decode(start + header.substr(0, 10));
   EXPECT_FALSE(d.failed());
