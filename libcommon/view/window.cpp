@@ -116,6 +116,7 @@ class Viewer {
 
   std::vector<Slot> slots_;
   size_t current_ = 0;
+  bool mapped_ = false;
   bool quit_ = false;
   bool recompose_ = true;
   bool title_stale_ = true;
@@ -223,7 +224,8 @@ void Viewer::resize_image_buffer() {
   char* data = static_cast<char*>(std::malloc(std::max<size_t>(bytes, 4)));
   ximage_ = XCreateImage(dpy_, visual_, static_cast<unsigned>(depth_), ZPixmap, 0, data,
                          static_cast<unsigned>(win_w_), static_cast<unsigned>(win_h_), 32, 0);
-  recompose_ = true;
+  // Filled at once: an Expose may come before the next turn of the event loop.
+  compose_picture();
 }
 
 void Viewer::ensure_loaded(Slot& s) {
@@ -293,6 +295,7 @@ void Viewer::compose_picture() {
 }
 
 void Viewer::put_picture() {
+  if (!mapped_) return;
   XPutImage(dpy_, win_, gc_, ximage_, 0, 0, 0, 0, static_cast<unsigned>(win_w_),
             static_cast<unsigned>(win_h_));
 }
@@ -387,13 +390,19 @@ void Viewer::on_key(XKeyEvent& ev) {
 void Viewer::handle(XEvent& ev) {
   switch (ev.type) {
     case Expose:
+      mapped_ = true;
       if (ev.xexpose.count == 0) put_picture();
+      break;
+    case MapNotify:
+      mapped_ = true;
+      put_picture();
       break;
     case ConfigureNotify:
       if (ev.xconfigure.width != win_w_ || ev.xconfigure.height != win_h_) {
         win_w_ = std::max(1, ev.xconfigure.width);
         win_h_ = std::max(1, ev.xconfigure.height);
         resize_image_buffer();
+        put_picture();
       }
       break;
     case KeyPress:
@@ -570,7 +579,8 @@ bool Viewer::run() {
       compose_picture();
       put_picture();
     }
-    if (title_stale_) update_title();
+    // The title comes once the window shows its picture (tests wait for the title).
+    if (title_stale_ && mapped_) update_title();
     XFlush(dpy_);
     pollfd fds[2] = {{xfd, POLLIN, 0}, {fd_, POLLIN, 0}};
     const int n = fd_ >= 0 ? 2 : 1;

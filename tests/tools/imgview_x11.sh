@@ -145,8 +145,40 @@ check "the window shows the file's pixels exactly" same_image "$tmp/fbshot.ppm" 
 check "the sphere's centre is orange" grep -qE '^255 12[78] 0$' <("$probe" pixel "$win" 48 32)
 check "the corner is black" pixel_is 1 1 "0 0 0"
 "$probe" key "$win" q
+gone() { ! "$probe" find "$1" 0 >/dev/null 2>&1; }
+check "q closes render's window" eventually gone "fb.tif"
 
-# A stream fed from a file: the same window, and a broken stream is an error, not a crash.
+# The stream recorded (RIBKIT_IMGVIEW names the viewer render starts) and replayed from a file.
+printf '#!/bin/sh\ncat >"%s/rec.fb"\n' "$tmp" >"$tmp/rec.sh"
+chmod +x "$tmp/rec.sh"
+(cd "$tmp" && RIBKIT_IMGVIEW="$tmp/rec.sh" "$render" fb.rib) 2>/dev/null
+for _ in $(seq 50); do [ -s "$tmp/rec.fb" ] && break; sleep 0.1; done
+check "the recorded stream starts RIBKITFB, version 1" \
+  test "$(head -c 12 "$tmp/rec.fb" | od -An -tx1 | tr -d ' \n')" = 5249424b4954464201000000
+# 96×64 in 16×16 buckets: 24 buckets, each 8 + 16 + 16·16·3·4 bytes; the final frame
+# 8 + 16 + 96·64·3·4; header 8 + 20 + 3·5 + 4 + 6; end 12; start 12.
+want=$((12 + 53 + 24 * (24 + 3072) + 24 + 73728 + 12))
+check "the stream has 24 buckets, the final frame and the end ($want bytes)" \
+  test "$(wc -c <"$tmp/rec.fb")" -eq $want
+"$imgview" --framebuffer "$tmp/rec.fb" 2>"$tmp/replay.err" &
+viewer=$!
+win=$("$probe" find "fb.tif" 10)
+check "the replayed stream ends done" eventually title_has "(done)"
+"$probe" shot "$win" "$tmp/replay.ppm"
+check "the replayed window equals the file" same_image "$tmp/replay.ppm" "$tmp/fb.tif"
+"$probe" key "$win" q
+wait $viewer
+# Without its end message the stream is a stopped render: shown, and said.
+head -c $((want - 12)) "$tmp/rec.fb" >"$tmp/cut.fb"
+"$imgview" --framebuffer "$tmp/cut.fb" 2>"$tmp/cut.err" &
+viewer=$!
+win=$("$probe" find "fb.tif" 10)
+check "a stream cut before its end says render stopped" eventually title_has "(render stopped)"
+check "and warns on stderr" grep -q "ended before its end message" "$tmp/cut.err"
+"$probe" key "$win" q
+wait $viewer
+
+# A broken stream is an error, not a crash.
 printf 'GIF89a-not-a-stream' >"$tmp/bad.fb"
 "$imgview" --framebuffer "$tmp/bad.fb" 2>"$tmp/bad.err"
 check "a stream that is not one exits 2" test $? -eq 2
