@@ -131,6 +131,7 @@ class Viewer {
   // The framebuffer stream.
   int fd_ = -1;
   image::fbp::Decoder decoder_;
+  std::vector<char> buffer_;  // read buffer
   std::string stream_status_;
   uint64_t stream_pixels_ = 0;
 };
@@ -478,10 +479,9 @@ void Viewer::apply(image::fbp::Message& m) {
 
 void Viewer::read_stream() {
   // Up to 8 MiB per turn, so that window events are not starved by a fast renderer.
-  static constexpr size_t kChunk = 1 << 20;
-  std::vector<char> buf(kChunk);
+  buffer_.resize(1 << 20);
   for (int turn = 0; turn < 8 && fd_ >= 0; ++turn) {
-    const ssize_t got = ::read(fd_, buf.data(), buf.size());
+    const ssize_t got = ::read(fd_, buffer_.data(), buffer_.size());
     if (got < 0) {
       if (errno == EINTR) continue;
       if (errno == EAGAIN || errno == EWOULDBLOCK) return;
@@ -500,7 +500,7 @@ void Viewer::read_stream() {
       }
       return;
     }
-    decoder_.feed(buf.data(), static_cast<size_t>(got));
+    decoder_.feed(buffer_.data(), static_cast<size_t>(got));
     while (auto m = decoder_.next()) apply(*m);
     if (decoder_.failed()) {
       error(decoder_.error());

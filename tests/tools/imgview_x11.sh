@@ -168,6 +168,27 @@ check "the replayed stream ends done" eventually title_has "(done)"
 check "the replayed window equals the file" same_image "$tmp/replay.ppm" "$tmp/fb.tif"
 "$probe" key "$win" q
 wait $viewer
+# Bucket by bucket: through a FIFO, the header and the first bucket only, then the rest.
+mkfifo "$tmp/live.fb"
+"$imgview" --framebuffer "$tmp/live.fb" 2>"$tmp/live.err" &
+viewer=$!
+exec 3>"$tmp/live.fb"
+head -c $((12 + 53 + 24 + 3072)) "$tmp/rec.fb" >&3
+win=$("$probe" find "fb.tif" 10)
+check "one bucket of 24: the title says rendering 4%" eventually title_has "(rendering 4%)"
+"$probe" shot "$win" "$tmp/part.ppm"
+check "after one bucket the window is not yet the image" test "$(
+  "$imgview" diff "$tmp/part.ppm" "$tmp/fb.tif" >/dev/null 2>&1
+  echo $?
+)" -eq 1
+tail -c +$((12 + 53 + 24 + 3072 + 1)) "$tmp/rec.fb" >&3
+exec 3>&-
+check "the rest of the stream completes the window" eventually title_has "(done)"
+"$probe" shot "$win" "$tmp/full.ppm"
+check "and it equals the file" same_image "$tmp/full.ppm" "$tmp/fb.tif"
+"$probe" key "$win" q
+wait $viewer
+
 # Without its end message the stream is a stopped render: shown, and said.
 head -c $((want - 12)) "$tmp/rec.fb" >"$tmp/cut.fb"
 "$imgview" --framebuffer "$tmp/cut.fb" 2>"$tmp/cut.err" &
