@@ -81,8 +81,8 @@ std::unique_ptr<LiveDisplay> LiveDisplay::open(const DisplaySpec& spec, const Pi
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, sv[1], STDIN_FILENO);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  std::string arg0 = viewer, arg1 = "--framebuffer", arg2 = "-";
-  char* argv[] = {arg0.data(), arg1.data(), arg2.data(), nullptr};
+  std::string arg0 = viewer, arg1 = "--framebuffer", arg2 = "-", arg3 = "--detach";
+  char* argv[] = {arg0.data(), arg1.data(), arg2.data(), arg3.data(), nullptr};
   pid_t pid = -1;
   const int rc = posix_spawn(&pid, viewer.c_str(), &actions, nullptr, argv, environ);
   posix_spawn_file_actions_destroy(&actions);

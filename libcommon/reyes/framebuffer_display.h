@@ -1,6 +1,6 @@
 // `Display "name" "framebuffer" mode`: besides the file (reyes/display.h), render streams each
-// finished bucket to an imgview window, like PRMan's `it`. render starts `imgview --framebuffer -`
-// with one end of a local socket pair as its stdin and writes the framebuffer protocol
+// finished bucket to an imgview window, like PRMan's `it`. render starts `imgview --framebuffer -
+// --detach` with one end of a local socket pair as its stdin and writes the framebuffer protocol
 // (image/framebuffer_protocol.h, docs/framebuffer-protocol.md) into the other end.
 //
 // Use, per frame: LiveDisplays live(specs, renderer.window(), aovs, preview, diagnostics, warn);
@@ -28,7 +28,8 @@ std::string default_viewer_path();
 // One framebuffer display's window.
 class LiveDisplay {
  public:
-  // Starts `viewer --framebuffer -` (stdout to /dev/null, stderr shared) and sends the header:
+  // Starts `viewer --framebuffer - --detach` (stdout to /dev/null, stderr shared until the
+  // window shows) and sends the header:
   // an image of window's size with the channels spec.mode names. nullptr, with `why` set, when
   // $DISPLAY is unset or empty, the viewer is missing, the mode is unknown or the process cannot
   // be started.

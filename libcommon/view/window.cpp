@@ -117,6 +117,7 @@ class Viewer {
   std::vector<Slot> slots_;
   size_t current_ = 0;
   bool mapped_ = false;
+  bool shown_ = false;
   bool quit_ = false;
   bool recompose_ = true;
   bool title_stale_ = true;
@@ -397,6 +398,11 @@ void Viewer::handle(XEvent& ev) {
     case MapNotify:
       mapped_ = true;
       put_picture();
+      if (options_.on_shown && !shown_) {
+        shown_ = true;
+        XFlush(dpy_);
+        options_.on_shown();
+      }
       break;
     case ConfigureNotify:
       if (ev.xconfigure.width != win_w_ || ev.xconfigure.height != win_h_) {

@@ -8,6 +8,7 @@
 // under the cursor (view/compose.h pixel_readout).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,8 @@ struct ViewerOptions {
   // ends (or breaks: reported, and shown in the title) until the user quits.
   int stream_fd = -1;
   std::string display;  // the X display; empty: $DISPLAY
+  // Called once, when the window first shows its picture.
+  std::function<void()> on_shown;
 };
 
 // Opens the window and runs until the user quits (a quit key, or the window manager closes the

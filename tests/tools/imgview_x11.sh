@@ -148,6 +148,14 @@ check "the corner is black" pixel_is 1 1 "0 0 0"
 gone() { ! "$probe" find "$1" 0 >/dev/null 2>&1; }
 check "q closes render's window" eventually gone "fb.tif"
 
+# A window left open does not hold render's output pipe: the pipeline ends with render.
+(cd "$tmp" && set -o pipefail && timeout 30 "$render" fb.rib 2>&1 | cat >"$tmp/piped.out")
+check "render | cat ends while the window is open" test $? -eq 0
+win=$("$probe" find "fb.tif" 10)
+check "the window is there" test -n "$win"
+"$probe" key "$win" q
+check "q closes it" eventually gone "fb.tif"
+
 # The stream recorded (RIBKIT_IMGVIEW names the viewer render starts) and replayed from a file.
 printf '#!/bin/sh\ncat >"%s/rec.fb"\n' "$tmp" >"$tmp/rec.sh"
 chmod +x "$tmp/rec.sh"

@@ -28,6 +28,11 @@ int usage() {
 }
 
 bool x_failed = false;
+// Windows may vanish while `find` walks the tree: their errors are not failures.
+int ignore_error(Display*, XErrorEvent*) {
+  return 0;
+}
+
 int on_error(Display*, XErrorEvent* e) {
   char text[256];
   XGetErrorText(e->display, e->error_code, text, sizeof text);
@@ -175,6 +180,7 @@ int main(int argc, char** argv) {
   XSetErrorHandler(on_error);
   int status = 0;
   if (cmd == "find") {
+    XSetErrorHandler(ignore_error);
     const double seconds = argc > 3 ? std::atof(argv[3]) : 10;
     const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     Window w = 0;

@@ -146,12 +146,25 @@ bool have_display() {
 #endif
 }
 
-int run_window(const std::vector<std::string>& files, int stream_fd, bool* no_window) {
+// Points stdout and stderr at /dev/null: a window started by render must not hold render's
+// output pipes open (`render scene.rib 2>&1 | tee log` ends when render does).
+void detach_output() {
+  std::cout.flush();
+  std::cerr.flush();
+  const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+  if (null < 0) return;
+  dup2(null, STDOUT_FILENO);
+  dup2(null, STDERR_FILENO);
+  ::close(null);
+}
+
+int run_window(const std::vector<std::string>& files, int stream_fd, bool detach, bool* no_window) {
   base::StreamSink sink(std::cerr);
   base::Diagnostics diag(sink);
   view::ViewerOptions o;
   o.files = files;
   o.stream_fd = stream_fd;
+  if (detach) o.on_shown = detach_output;
 #ifdef RIBKIT_HAVE_X11
   if (view::run_viewer(o, diag)) return diag.has_errors() ? app::kDataError : app::kOk;
 #else
@@ -162,7 +175,7 @@ int run_window(const std::vector<std::string>& files, int stream_fd, bool* no_wi
 }
 
 // imgview --framebuffer SOURCE: the window of a render's framebuffer display.
-int run_framebuffer(const std::string& source) {
+int run_framebuffer(const std::string& source, bool detach) {
   int fd = STDIN_FILENO;
   if (source != "-") {
     fd = ::open(source.c_str(), O_RDONLY | O_CLOEXEC);
@@ -180,7 +193,7 @@ int run_framebuffer(const std::string& source) {
     return app::kUsage;
   }
   bool no_window = false;
-  return run_window({}, fd, &no_window);
+  return run_window({}, fd, detach, &no_window);
 }
 
 }  // namespace
@@ -240,6 +253,10 @@ int main(int argc, char** argv) {
   std::string framebuffer;
   cli.add_option("--framebuffer", framebuffer,
                  "show a framebuffer stream (render's Display \"framebuffer\"; - for stdin)");
+  bool detach = false;
+  cli.add_flag("--detach", detach,
+               "with --framebuffer: once the window shows, write nothing more to stdout or "
+               "stderr (render passes it, so that its output pipes close when it ends)");
   cli.add_option("files", montage_files, "images to preview, or for --montage");
 
   return app::run(cli, argc, argv, [&] {
@@ -252,11 +269,11 @@ int main(int argc, char** argv) {
       }
       return run_montage(montage_out, montage_files, montage_height);
     }
-    if (!framebuffer.empty()) return run_framebuffer(framebuffer);
+    if (!framebuffer.empty()) return run_framebuffer(framebuffer, detach);
     if (!montage_files.empty()) {
       if (!terminal && have_display()) {
         bool no_window = false;
-        const int status = run_window(montage_files, -1, &no_window);
+        const int status = run_window(montage_files, -1, false, &no_window);
         if (!no_window) return status;
         std::cerr << "imgview: no window; showing the images in the terminal\n";
       }
