@@ -28,3 +28,15 @@ target_compile_options(stability_tests PRIVATE ${RIBKIT_WARNINGS})
 target_compile_definitions(stability_tests PRIVATE
   RIBKIT_STABILITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stability")
 gtest_discover_tests(stability_tests TEST_PREFIX "stability." DISCOVERY_TIMEOUT 60)
+
+# The viewer's unit tests link its library; x11probe (screenshots, synthetic key and mouse events)
+# is what tests/tools/imgview_x11.sh looks at imgview's window with.
+if(TARGET unit_view)
+  target_link_libraries(unit_view PRIVATE common_view)
+endif()
+find_package(X11 QUIET)
+if(X11_FOUND)
+  add_executable(x11probe tools/x11probe.cpp)
+  target_link_libraries(x11probe PRIVATE X11::X11)
+  target_compile_options(x11probe PRIVATE ${RIBKIT_WARNINGS})
+endif()

@@ -17,6 +17,7 @@
 #include "math/transform.h"
 #include "reyes/display.h"
 #include "reyes/framebuffer.h"
+#include "reyes/framebuffer_display.h"
 #include "reyes/output.h"
 #include "reyes/pipeline.h"
 #include "reyes/progress.h"
@@ -569,10 +570,32 @@ void SceneBuilder::Impl::render_world() {
   // fully opaque one hides everything behind it.
   ps.occlusion_culling = opt.limits.zthreshold[0] >= 1 && opt.limits.zthreshold[1] >= 1 &&
                          opt.limits.zthreshold[2] >= 1;
+  // Framebuffer displays: each finished bucket goes to an imgview window as well as, at the end,
+  // to the file (reyes/framebuffer_display.h); the buckets use the options' exposure and
+  // quantizers, the final frame (live.finish below) is exactly the file's.
+  std::vector<DisplaySpec> live_specs;
+  for (const state::Display& d : opt.displays) {
+    live_specs.push_back(DisplaySpec::from_request(d.name, d.type, d.mode));
+    live_specs.back().loc = d.loc;
+  }
+  OutputSettings preview;
+  preview.gain = opt.gain;
+  preview.gamma = opt.gamma;
+  preview.color = quantizer(opt.color_quantizer);
+  preview.depth = quantizer(opt.depth_quantizer);
+  preview.seed = static_cast<uint64_t>(stats.frame);
+  LiveDisplays live(live_specs, renderer.window(), rs.hider.aovs, preview, diag,
+                    [&](const DisplaySpec& d, const std::string& why) {
+                      warn_once("framebuffer", base::ErrorCode::system, d.loc, why);
+                    });
+  const BucketDone live_done = live.callback();
   BucketDone on_done;
   Progress progress(overrides.progress, renderer.bucket_count());
-  if (overrides.progress) {
-    on_done = [&](const Framebuffer&, const PixelRect&) { progress.bucket_done(); };
+  if (overrides.progress || live_done) {
+    on_done = [&](const Framebuffer& fb, const PixelRect& r) {
+      if (live_done) live_done(fb, r);
+      if (overrides.progress) progress.bucket_done();
+    };
   }
   const PipelineStats pstats =
       run_pipeline(work, renderer, ps, shade, on_done, diag, overrides.print);
@@ -633,6 +656,7 @@ void SceneBuilder::Impl::render_world() {
   matrices.world_to_screen = to_array(cam.world_to_camera * cam.camera_to_screen);
   stats.displays_written =
       write_displays(renderer.framebuffer(), specs, os, rs.hider.aovs, matrices, diag);
+  live.finish(renderer.framebuffer(), os);  // framebuffer displays: the final frame, then end
   stats.seconds_output = seconds_since(out_start);
   frames.push_back(stats);
 }
