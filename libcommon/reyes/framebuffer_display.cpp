@@ -81,6 +81,10 @@ std::unique_ptr<LiveDisplay> LiveDisplay::open(const DisplaySpec& spec, const Pi
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, sv[1], STDIN_FILENO);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 34))
+  // Nothing else render holds open (a pipe it was given, say) lives on in the window.
+  posix_spawn_file_actions_addclosefrom_np(&actions, STDERR_FILENO + 1);
+#endif
   std::string arg0 = viewer, arg1 = "--framebuffer", arg2 = "-", arg3 = "--detach";
   char* argv[] = {arg0.data(), arg1.data(), arg2.data(), arg3.data(), nullptr};
   pid_t pid = -1;

@@ -587,7 +587,9 @@ bool Viewer::run() {
     }
     // The title comes once the window shows its picture (tests wait for the title).
     if (title_stale_ && mapped_) update_title();
-    XFlush(dpy_);
+    // XPending flushes; events Xlib read while writing (XPutImage can) sit in its queue and
+    // would never wake poll() below.
+    if (XPending(dpy_) > 0) continue;
     pollfd fds[2] = {{xfd, POLLIN, 0}, {fd_, POLLIN, 0}};
     const int n = fd_ >= 0 ? 2 : 1;
     if (poll(fds, static_cast<nfds_t>(n), -1) < 0 && errno != EINTR) {

@@ -45,6 +45,15 @@ eventually() {
 }
 pixel_is() { [ "$("$probe" pixel "$win" "$1" "$2")" = "$3" ]; }
 same_image() { "$imgview" diff "$1" "$2" >/dev/null; }
+# Waits up to 5 s for a viewer started here to quit, then kills it; returns its exit status.
+stop() {
+  for _ in $(seq 50); do
+    kill -0 "$1" 2>/dev/null || break
+    sleep 0.1
+  done
+  kill "$1" 2>/dev/null
+  wait "$1"
+}
 title_has() { "$probe" title "$win" | grep -qF -- "$1"; }
 
 # 96 × 64: red for x < 32, blue beyond; a green image; colour with a Z channel (2 left, 6 right).
@@ -112,8 +121,7 @@ check "BackSpace goes back" eventually title_has "g.png [2/3]"
 check "a on an image without alpha says so" eventually title_has "no alpha channel"
 
 "$probe" key "$win" q
-for _ in $(seq 50); do kill -0 $viewer 2>/dev/null || break; sleep 0.1; done
-wait $viewer
+stop $viewer
 check "q quits with status 0" test $? -eq 0
 check "nothing on stderr" test ! -s "$tmp/err"
 
@@ -149,7 +157,7 @@ gone() { ! "$probe" find "$1" 0 >/dev/null 2>&1; }
 check "q closes render's window" eventually gone "fb.tif"
 
 # A window left open does not hold render's output pipe: the pipeline ends with render.
-(cd "$tmp" && set -o pipefail && timeout 30 "$render" fb.rib 2>&1 | cat >"$tmp/piped.out")
+(cd "$tmp" && set -o pipefail && timeout 30 "$render" fb.rib 2>&1 | timeout 30 cat >"$tmp/piped.out")
 check "render | cat ends while the window is open" test $? -eq 0
 win=$("$probe" find "fb.tif" 10)
 check "the window is there" test -n "$win"
@@ -175,7 +183,7 @@ check "the replayed stream ends done" eventually title_has "(done)"
 "$probe" shot "$win" "$tmp/replay.ppm"
 check "the replayed window equals the file" same_image "$tmp/replay.ppm" "$tmp/fb.tif"
 "$probe" key "$win" q
-wait $viewer
+stop $viewer
 # Bucket by bucket: through a FIFO, the header and the first bucket only, then the rest.
 mkfifo "$tmp/live.fb"
 "$imgview" --framebuffer "$tmp/live.fb" 2>"$tmp/live.err" &
@@ -195,7 +203,7 @@ check "the rest of the stream completes the window" eventually title_has "(done)
 "$probe" shot "$win" "$tmp/full.ppm"
 check "and it equals the file" same_image "$tmp/full.ppm" "$tmp/fb.tif"
 "$probe" key "$win" q
-wait $viewer
+stop $viewer
 
 # Without its end message the stream is a stopped render: shown, and said.
 head -c $((want - 12)) "$tmp/rec.fb" >"$tmp/cut.fb"
@@ -205,7 +213,7 @@ win=$("$probe" find "fb.tif" 10)
 check "a stream cut before its end says render stopped" eventually title_has "(render stopped)"
 check "and warns on stderr" grep -q "ended before its end message" "$tmp/cut.err"
 "$probe" key "$win" q
-wait $viewer
+stop $viewer
 
 # A broken stream is an error, not a crash.
 printf 'GIF89a-not-a-stream' >"$tmp/bad.fb"
