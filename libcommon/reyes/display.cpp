@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -10,6 +11,7 @@
 
 #include "image/depth_map.h"
 #include "image/map_make.h"
+#include "state/values.h"
 
 namespace reyes {
 
@@ -146,6 +148,61 @@ DisplaySpec DisplaySpec::from_request(std::string name, std::string type, std::s
   return d;
 }
 
+std::vector<std::string> apply_display_params(DisplaySpec& spec, const rib::ParamList& params,
+                                              const OutputSettings& settings) {
+  std::vector<std::string> problems;
+  auto problem = [&](const rib::Param& p, const char* why) {
+    std::string msg = "Display: '";
+    msg += spec.name;
+    msg += "': parameter \"";
+    msg += p.decl.name;
+    msg += "\" ";
+    msg += why;
+    problems.push_back(std::move(msg));
+  };
+  const bool depth_file = spec.type == "zfile" || spec.type == "shadow" || spec.type == "shadowmap";
+  Quantizer q = spec.mode == "z" ? settings.depth : settings.color;
+  bool set = false;
+  for (const rib::Param& p : params) {
+    const std::string& name = p.decl.name;
+    if (name == "compression" && p.strings.size() == 1 && !depth_file) {
+      spec.compression = p.strings[0] == "deflate" ? std::string("zip") : p.strings[0];
+      continue;
+    }
+    if (name != "quantize" && name != "dither") {
+      problem(p, "is not supported; ignored");
+      continue;
+    }
+    if (depth_file) {
+      problem(p, "is ignored by zfile and shadow displays (float depth, fixed layout)");
+      continue;
+    }
+    const std::vector<float> v = state::numbers(p);
+    bool finite = !v.empty();
+    for (float x : v) finite = finite && std::isfinite(x);
+    if (name == "quantize") {
+      if (v.size() != 4 || !finite) {
+        problem(p, "needs 4 finite numbers [zero one min max]; ignored");
+      } else if (v[3] < v[2]) {
+        problem(p, "has max below min; ignored");
+      } else {
+        q.zero = v[0];
+        q.one = v[1];
+        q.min = v[2];
+        q.max = v[3];
+        set = true;
+      }
+    } else if (v.size() != 1 || !finite) {
+      problem(p, "needs 1 finite amplitude; ignored");
+    } else {
+      q.dither = v[0];
+      set = true;
+    }
+  }
+  if (set) spec.quantize = q;
+  return problems;
+}
+
 std::optional<std::vector<ChannelSource>> display_channels(const std::string& mode,
                                                            const std::vector<AovChannel>& aovs,
                                                            std::string* error) {
@@ -174,6 +231,9 @@ std::optional<DisplayImage> display_image(const FinishedImage& img, const Displa
   std::vector<int> aov_offset(aovs.size(), 0);
   for (size_t a = 1; a < aovs.size(); ++a) aov_offset[a] = aov_offset[a - 1] + aovs[a - 1].size;
   const Quantizer float_q = default_depth_quantizer();
+  bool depth_only = !channels->empty();
+  for (const ChannelSource& ch : *channels)
+    depth_only = depth_only && ch.kind == ChannelSource::Kind::depth;
   for (const ChannelSource& ch : *channels) {
     switch (ch.kind) {
       case ChannelSource::Kind::color:
@@ -182,7 +242,7 @@ std::optional<DisplayImage> display_image(const FinishedImage& img, const Displa
         quant.push_back(spec.quantize ? *spec.quantize : settings.color);
         break;
       case ChannelSource::Kind::depth:
-        quant.push_back(settings.depth);
+        quant.push_back(spec.quantize && depth_only ? *spec.quantize : settings.depth);
         break;
       case ChannelSource::Kind::aov: {
         Quantizer q = float_q;
@@ -281,6 +341,7 @@ bool write_display(const FinishedImage& img, const DisplaySpec& spec,
   }
   auto di = display_image(img, spec, settings, aovs, &error);
   if (!di) return fail(error);
+  di->options.compression = spec.compression;
   // The extension picks the format when it names one; otherwise (RenderMan's "ri.pic", a name
   // without extension) the display type does: file, tiff and framebuffer mean TIFF. image::write
   // chooses by extension, so such files are written under a name with the right one and renamed.

@@ -11,6 +11,7 @@
 #include "image/image.h"
 #include "reyes/hider.h"
 #include "reyes/output.h"
+#include "rib/call.h"
 
 namespace reyes {
 
@@ -20,11 +21,28 @@ struct DisplaySpec {
   std::string name;
   std::string type = "file";
   std::string mode = "rgba";
-  std::optional<Quantizer> quantize;  // Display "quantize" [zero one min max] (+ "dither")
+  // The display's own quantizer (Display "quantize" [zero one min max], "dither" amp): it
+  // replaces the frame's colour quantizer for colour, opacity and alpha, and the depth quantizer
+  // when every channel of the display is depth (mode "z"). AOVs keep their own.
+  std::optional<Quantizer> quantize;
+  std::string compression;  // Display "compression" (image::WriteOptions); empty: the default
   base::SourceLoc loc;
 
   static DisplaySpec from_request(std::string name, std::string type, std::string mode);
 };
+
+// Reads a Display request's parameter list into `spec` (shading.md 5.5, 5.7): "quantize"
+// [zero one min max] and "dither" [amplitude] (integer or float values) set spec.quantize,
+// starting from the quantizer they replace (settings.depth for mode "z", settings.color
+// otherwise), so a lone "dither" keeps the frame's range and a lone "quantize" its dither;
+// "compression" (tiff: none, lzw, zip, packbits; exr: none, rle, zip, piz, ...; "deflate" is zip)
+// is handed to image::write.
+// Returns one message per parameter it does not use: unknown names, and "quantize" without
+// 4 values, "dither" without 1, max < min, or non-finite values (those leave spec.quantize as
+// the other parameters make it). zfile and shadow displays store float depth: a quantize or
+// dither there is reported too.
+std::vector<std::string> apply_display_params(DisplaySpec& spec, const rib::ParamList& params,
+                                              const OutputSettings& settings);
 
 // Where a file channel's values come from.
 struct ChannelSource {
@@ -51,9 +69,10 @@ struct DisplayMatrices {
 };
 
 // The image a display stores: its channels quantized (colour, opacity and alpha by the
-// display's own quantizer or settings.color, depth by settings.depth, AOVs by their
-// aov_quantizers entry or unquantized) and the file's pixel type. When the channels need
-// different types the file is float32 and integer codes are stored as code / (2^bits − 1).
+// display's own quantizer or settings.color, depth by settings.depth or, when every channel is
+// depth, the display's own; AOVs by their aov_quantizers entry or unquantized) and the file's pixel
+// type. When the channels need different types the file is float32 and integer codes are stored as
+// code / (2^bits − 1).
 struct DisplayImage {
   image::Image pixels;
   image::WriteOptions options;

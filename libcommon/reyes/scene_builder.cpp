@@ -616,6 +616,9 @@ void SceneBuilder::Impl::render_world() {
   for (const state::Display& d : opt.displays) {
     DisplaySpec spec = DisplaySpec::from_request(d.name, d.type, d.mode);
     spec.loc = d.loc;
+    // Keyed by the message: a stream of frames repeating one Display hears it once.
+    for (const std::string& problem : apply_display_params(spec, d.params, os))
+      warn_once("display-param:" + problem, base::ErrorCode::unimplement, d.loc, problem);
     specs.push_back(std::move(spec));
   }
   if (!overrides.output.empty() && !specs.empty()) {

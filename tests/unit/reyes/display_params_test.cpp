@@ -1,0 +1,164 @@
+// A Display request's own "quantize" and "dither" (shading.md 5.5, 5.7) through the whole
+// renderer: small RIB streams rendered by reyes::render_stream, the files read back. Expected
+// codes are round(zero + v·(one − zero)) worked out by hand; every frame is covered edge to edge
+// by one constant-coloured, opaque square and one box-filtered sample per pixel, so every pixel
+// holds exactly the colour given (0.5 and the codes x.5 it makes are exact in float).
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "base/diagnostics.h"
+#include "image/image.h"
+#include "reyes/render_stream.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+class DisplayParams : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("ribkit_display_params_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  // Renders a 4×4 frame of colour (0.5, 0.2, 0.6), opacity 1, at z = 5 with the given Quantize
+  // and Display lines; returns the messages.
+  std::vector<base::Diagnostic> render(const std::string& quantize, const std::string& displays) {
+    std::string rib = "Format 4 4 1\nPixelSamples 1 1\nPixelFilter \"box\" 1 1\n";
+    rib += quantize;
+    rib += displays;
+    rib +=
+        "WorldBegin\nSurface \"constant\"\nColor [0.5 0.2 0.6]\n"
+        "Polygon \"P\" [-3 -3 5  3 -3 5  3 3 5  -3 3 5]\nWorldEnd\n";
+    std::ofstream(dir_ / "scene.rib") << rib;
+    base::CollectingSink sink;
+    base::Diagnostics diag(sink);
+    reyes::RenderOverrides o;
+    o.threads = 1;
+    reyes::render_stream({(dir_ / "scene.rib").string()}, o, diag);
+    return sink.messages;
+  }
+
+  static bool has_message(const std::vector<base::Diagnostic>& messages, const std::string& part) {
+    for (const auto& m : messages) {
+      if (m.message.find(part) != std::string::npos) return true;
+    }
+    return false;
+  }
+
+  // The pixel type the file stores (OpenImageIO's own reading of it).
+  static OIIO::TypeDesc file_type(const std::string& file) {
+    auto in = OIIO::ImageInput::open(file);
+    if (!in) return OIIO::TypeDesc::UNKNOWN;
+    OIIO::TypeDesc t = in->spec().format;
+    in->close();
+    return t;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(DisplayParams, QuantizeSixteenBitGivesExactCodes) {
+  const auto messages = render("", "Display \"" + path("q16.tif") +
+                                       "\" \"file\" \"rgba\" \"quantize\" [0 65535 0 65535] "
+                                       "\"dither\" [0]\n");
+  EXPECT_TRUE(messages.empty()) << messages.front().message;
+  ASSERT_TRUE(fs::exists(path("q16.tif")));
+  EXPECT_EQ(file_type(path("q16.tif")), OIIO::TypeDesc::UINT16);
+  const image::Image img = image::read(path("q16.tif"));
+  ASSERT_EQ(img.channels, 4);
+  // 0.5·65535 = 32767.5 → floor(32768.0) = 32768; 0.2·65535 = 13107; 0.6·65535 = 39321.
+  const double expected[4] = {32768, 13107, 39321, 65535};
+  for (int y = 0; y < 4; ++y) {
+    for (int x = 0; x < 4; ++x) {
+      for (int c = 0; c < 4; ++c) {
+        EXPECT_NEAR(img.at(x, y, c) * 65535.0, expected[c], 0.01) << x << "," << y << " c" << c;
+      }
+    }
+  }
+}
+
+TEST_F(DisplayParams, QuantizeZeroGivesFloat) {
+  // The frame's Quantize is 8-bit; the display's own [0 0 0 0] keeps the float values.
+  const auto messages =
+      render("", "Display \"" + path("f.tif") + "\" \"file\" \"rgba\" \"quantize\" [0 0 0 0]\n");
+  EXPECT_TRUE(messages.empty()) << messages.front().message;
+  EXPECT_EQ(file_type(path("f.tif")), OIIO::TypeDesc::FLOAT);
+  const image::Image img = image::read(path("f.tif"));
+  ASSERT_EQ(img.channels, 4);
+  const float expected[4] = {0.5f, 0.2f, 0.6f, 1.0f};
+  for (int c = 0; c < 4; ++c) EXPECT_NEAR(img.at(2, 1, c), expected[c], 1e-6) << "c" << c;
+}
+
+TEST_F(DisplayParams, LoneDitherKeepsTheFrameRangeAndZeroIsAnOffset) {
+  // "dither" alone: the range stays Quantize "rgba" 1023 0 1023 → 0.5·1023 = 511.5 → 512
+  // (uint16 file). The second display's zero 100: 100 + 0.5·(355 − 100) = 227.5 → 228, and
+  // 100 + 0.2·255 = 151, 100 + 0.6·255 = 253; alpha 355 clamps to max 300 (uint16).
+  const auto messages = render("Quantize \"rgba\" 1023 0 1023 0.5\n",
+                               "Display \"" + path("d.tif") + "\" \"file\" \"rgb\" \"dither\" 0\n" +
+                                   "Display \"+" + path("z.tif") +
+                                   "\" \"file\" \"rgba\" \"quantize\" [100 355 0 300] "
+                                   "\"dither\" [0]\n");
+  EXPECT_TRUE(messages.empty()) << messages.front().message;
+  EXPECT_EQ(file_type(path("d.tif")), OIIO::TypeDesc::UINT16);
+  const image::Image d = image::read(path("d.tif"));
+  ASSERT_EQ(d.channels, 3);
+  EXPECT_NEAR(d.at(1, 1, 0) * 65535.0, 512, 0.01);
+  EXPECT_NEAR(d.at(1, 1, 1) * 65535.0, 205, 0.01);  // 0.2·1023 = 204.6 → 205
+  EXPECT_NEAR(d.at(1, 1, 2) * 65535.0, 614, 0.01);  // 0.6·1023 = 613.8 → 614
+  const image::Image z = image::read(path("z.tif"));
+  ASSERT_EQ(z.channels, 4);
+  EXPECT_NEAR(z.at(3, 3, 0) * 65535.0, 228, 0.01);
+  EXPECT_NEAR(z.at(3, 3, 1) * 65535.0, 151, 0.01);
+  EXPECT_NEAR(z.at(3, 3, 2) * 65535.0, 253, 0.01);
+  EXPECT_NEAR(z.at(3, 3, 3) * 65535.0, 300, 0.01);
+}
+
+TEST_F(DisplayParams, DepthOnlyDisplayTakesItsOwnQuantizer) {
+  // Mode "z": the display's quantizer replaces the (float) depth quantizer: z = 5 → 5·10 = 50.
+  const auto messages = render("", "Display \"" + path("depth.tif") +
+                                       "\" \"file\" \"z\" \"quantize\" [0 10 0 65535] "
+                                       "\"dither\" [0]\n");
+  EXPECT_TRUE(messages.empty()) << messages.front().message;
+  EXPECT_EQ(file_type(path("depth.tif")), OIIO::TypeDesc::UINT16);
+  const image::Image img = image::read(path("depth.tif"));
+  ASSERT_EQ(img.channels, 1);
+  EXPECT_NEAR(img.at(0, 0, 0) * 65535.0, 50, 0.01);
+}
+
+TEST_F(DisplayParams, UnusedParametersAreWarnedByName) {
+  // The parser itself rejects undeclared names and wrong value counts; what reaches the display
+  // declared and well-formed but unused is a warning naming the parameter.
+  const auto messages = render("", "Display \"" + path("w.tif") +
+                                       "\" \"file\" \"rgb\" \"integer[2] origin\" [0 0] "
+                                       "\"quantize\" [0 255 255 0] \"dither\" [0]\n");
+  EXPECT_TRUE(has_message(messages, "parameter \"origin\" is not supported"));
+  EXPECT_TRUE(has_message(messages, "parameter \"quantize\" has max below min"));
+  EXPECT_EQ(messages.size(), 2u);
+  for (const auto& m : messages) EXPECT_EQ(m.severity, base::Severity::warning) << m.message;
+  // The bad quantize is ignored: the frame's 8-bit range stays, with the display's dither 0.
+  EXPECT_EQ(file_type(path("w.tif")), OIIO::TypeDesc::UINT8);
+  const image::Image img = image::read(path("w.tif"));
+  EXPECT_NEAR(img.at(0, 0, 1) * 255.0, 51, 0.01);  // 0.2·255 = 51
+}
+
+TEST_F(DisplayParams, CompressionReachesTheFile) {
+  const auto messages =
+      render("", "Display \"" + path("c.tif") + "\" \"file\" \"rgb\" \"compression\" \"lzw\"\n");
+  EXPECT_TRUE(messages.empty()) << messages.front().message;
+  auto in = OIIO::ImageInput::open(path("c.tif"));
+  ASSERT_TRUE(in);
+  EXPECT_EQ(in->spec().get_string_attribute("compression"), "lzw");
+}
+
+}  // namespace
