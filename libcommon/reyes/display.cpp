@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -97,29 +98,39 @@ bool add_item(std::string item, bool alone, const std::vector<AovChannel>& aovs,
   return true;
 }
 
-// The depth channel and the view of a finished image, as zfile and shadow displays store them.
-image::DepthMap depth_map_of(const FinishedImage& img, const DisplayMatrices& matrices) {
+// The view and an image for the depth channel of `window`, as zfile and shadow displays store
+// them; fill_depth() copies the depths in.
+image::DepthMap start_depth_map(const PixelRect& window, const DisplayMatrices& matrices) {
   image::DepthMap map;
-  map.depth = image::Image(img.window.width(), img.window.height(), 1);
+  map.depth = image::Image(window.width(), window.height(), 1);
   map.depth.channel_names = {"Z"};
-  for (int y = img.window.y0; y < img.window.y1; ++y)
-    for (int x = img.window.x0; x < img.window.x1; ++x)
-      map.depth.at(x - img.window.x0, y - img.window.y0, 0) =
-          img.pixel(x, y)[finished_layout::depth];
   map.world_to_camera = matrices.world_to_camera;
   map.world_to_screen = matrices.world_to_screen;
   return map;
 }
 
+// The depths of `part` (rows inside `window`, the map's own).
+void fill_depth(image::DepthMap& map, const PixelRect& window, const FinishedImage& part) {
+  for (int y = part.window.y0; y < part.window.y1; ++y)
+    for (int x = part.window.x0; x < part.window.x1; ++x)
+      map.depth.at(x - window.x0, y - window.y0, 0) = part.pixel(x, y)[finished_layout::depth];
+}
+
+image::DepthMap depth_map_of(const FinishedImage& img, const DisplayMatrices& matrices) {
+  image::DepthMap map = start_depth_map(img.window, matrices);
+  fill_depth(map, img.window, img);
+  return map;
+}
+
 // One implementation of the zfile layout (image/depth_map.h) and of the shadow map
 // (image/map_make.h) for these displays, txmake and MakeShadow.
-bool write_depth_display(const FinishedImage& img, const DisplaySpec& spec,
-                         const DisplayMatrices& matrices, bool shadow_map, std::string* error) {
+bool write_depth_display(const image::DepthMap& map, const DisplaySpec& spec, bool shadow_map,
+                         std::string* error) {
   try {
     if (shadow_map)
-      image::make_shadow(depth_map_of(img, matrices), spec.name, image::MakeOptions{});
+      image::make_shadow(map, spec.name, image::MakeOptions{});
     else
-      image::write_zfile(spec.name, depth_map_of(img, matrices));
+      image::write_zfile(spec.name, map);
   } catch (const image::ImageError& e) {
     *error = e.what();
     return false;
@@ -221,55 +232,75 @@ std::optional<std::vector<ChannelSource>> display_channels(const std::string& mo
   return out;
 }
 
-std::optional<DisplayImage> display_image(const FinishedImage& img, const DisplaySpec& spec,
-                                          const OutputSettings& settings,
-                                          const std::vector<AovChannel>& aovs, std::string* error) {
-  const auto channels = display_channels(spec.mode, aovs, error);
-  if (!channels) return std::nullopt;
-  // The quantizer of each channel; an empty optional keeps the float.
+namespace {
+
+// A display image being made, strip by strip of finished rows: its channels, their quantizers
+// and the image (allocated for the whole window at the start).
+struct DisplayFill {
+  std::vector<ChannelSource> channels;
   std::vector<Quantizer> quant;
-  std::vector<int> aov_offset(aovs.size(), 0);
-  for (size_t a = 1; a < aovs.size(); ++a) aov_offset[a] = aov_offset[a - 1] + aovs[a - 1].size;
+  std::vector<int> aov_offset;
+  bool mixed = false;
+  PixelRect window;
+  DisplayImage out;
+};
+
+std::optional<DisplayFill> start_display(const PixelRect& window, const DisplaySpec& spec,
+                                         const OutputSettings& settings,
+                                         const std::vector<AovChannel>& aovs, std::string* error) {
+  auto channels = display_channels(spec.mode, aovs, error);
+  if (!channels) return std::nullopt;
+  DisplayFill f;
+  f.channels = std::move(*channels);
+  f.window = window;
+  f.aov_offset.assign(aovs.size(), 0);
+  for (size_t a = 1; a < aovs.size(); ++a) f.aov_offset[a] = f.aov_offset[a - 1] + aovs[a - 1].size;
   const Quantizer float_q = default_depth_quantizer();
-  bool depth_only = !channels->empty();
-  for (const ChannelSource& ch : *channels)
+  bool depth_only = !f.channels.empty();
+  for (const ChannelSource& ch : f.channels)
     depth_only = depth_only && ch.kind == ChannelSource::Kind::depth;
-  for (const ChannelSource& ch : *channels) {
+  for (const ChannelSource& ch : f.channels) {
     switch (ch.kind) {
       case ChannelSource::Kind::color:
       case ChannelSource::Kind::opacity:
       case ChannelSource::Kind::alpha:
-        quant.push_back(spec.quantize ? *spec.quantize : settings.color);
+        f.quant.push_back(spec.quantize ? *spec.quantize : settings.color);
         break;
       case ChannelSource::Kind::depth:
-        quant.push_back(spec.quantize && depth_only ? *spec.quantize : settings.depth);
+        f.quant.push_back(spec.quantize && depth_only ? *spec.quantize : settings.depth);
         break;
       case ChannelSource::Kind::aov: {
         Quantizer q = float_q;
         for (const auto& [name, aq] : settings.aov_quantizers) {
           if (name == aovs[static_cast<size_t>(ch.aov)].name) q = aq;
         }
-        quant.push_back(q);
+        f.quant.push_back(q);
         break;
       }
     }
   }
-  DisplayImage out;
-  out.options.type = quant.empty() ? image::PixelType::float32 : quant[0].pixel_type();
-  for (const Quantizer& q : quant) {
+  DisplayImage& out = f.out;
+  out.options.type = f.quant.empty() ? image::PixelType::float32 : f.quant[0].pixel_type();
+  for (const Quantizer& q : f.quant) {
     if (q.pixel_type() != out.options.type) out.options.type = image::PixelType::float32;
   }
-  const bool mixed = !quant.empty() && out.options.type != quant[0].pixel_type();
-  const int n = static_cast<int>(channels->size());
-  out.pixels = image::Image(img.window.width(), img.window.height(), n);
+  out.options.compression = spec.compression;
+  f.mixed = !f.quant.empty() && out.options.type != f.quant[0].pixel_type();
+  out.pixels = image::Image(window.width(), window.height(), static_cast<int>(f.channels.size()));
   out.pixels.channel_names.clear();
-  for (const ChannelSource& ch : *channels) out.pixels.channel_names.push_back(ch.name);
-  for (int y = img.window.y0; y < img.window.y1; ++y) {
-    for (int x = img.window.x0; x < img.window.x1; ++x) {
-      const float* p = img.pixel(x, y);
+  for (const ChannelSource& ch : f.channels) out.pixels.channel_names.push_back(ch.name);
+  return f;
+}
+
+// Quantizes the pixels of `part` (rows inside f.window) into f.out.
+void fill_display(DisplayFill& f, const FinishedImage& part, const OutputSettings& settings) {
+  const int n = static_cast<int>(f.channels.size());
+  for (int y = part.window.y0; y < part.window.y1; ++y) {
+    for (int x = part.window.x0; x < part.window.x1; ++x) {
+      const float* p = part.pixel(x, y);
       const float xi = dither_value(x, y, settings.seed);
       for (int c = 0; c < n; ++c) {
-        const ChannelSource& ch = (*channels)[static_cast<size_t>(c)];
+        const ChannelSource& ch = f.channels[static_cast<size_t>(c)];
         float v = 0;
         switch (ch.kind) {
           case ChannelSource::Kind::color:
@@ -285,36 +316,34 @@ std::optional<DisplayImage> display_image(const FinishedImage& img, const Displa
             v = p[finished_layout::depth];
             break;
           case ChannelSource::Kind::aov:
-            v = p[finished_layout::aovs + aov_offset[static_cast<size_t>(ch.aov)] + ch.component];
+            v = p[finished_layout::aovs + f.aov_offset[static_cast<size_t>(ch.aov)] + ch.component];
             break;
         }
-        const Quantizer& q = quant[static_cast<size_t>(c)];
+        const Quantizer& q = f.quant[static_cast<size_t>(c)];
         const float code = q.code(v, xi);
         // Alone, a channel's type is its quantizer's; mixed into a float file, integer codes
         // keep the value an integer file would read back as.
-        out.pixels.at(x - img.window.x0, y - img.window.y0, c) =
+        f.out.pixels.at(x - f.window.x0, y - f.window.y0, c) =
             q.is_float()
                 ? code
-                : (mixed || q.pixel_type() != image::PixelType::float32 ? q.stored(code) : code);
+                : (f.mixed || q.pixel_type() != image::PixelType::float32 ? q.stored(code) : code);
       }
     }
   }
-  return out;
 }
 
-bool write_display(const FinishedImage& img, const DisplaySpec& spec,
-                   const OutputSettings& settings, const std::vector<AovChannel>& aovs,
-                   const DisplayMatrices& matrices, base::Diagnostics& diagnostics) {
-  auto fail = [&](const std::string& why) {
-    std::string msg = "Display: '";
-    msg += spec.name;
-    msg += "': ";
-    msg += why;
-    diagnostics.error(base::ErrorCode::system, spec.loc, std::move(msg));
-    return false;
-  };
-  if (img.window.empty()) return fail("the image is empty (crop window selects no pixel)");
-  std::string error;
+// What a display writes, once its type is checked: a file image, a zfile or a shadow map.
+enum class DisplayKind : uint8_t { file, zfile, shadow };
+
+// The kind of `spec`'s display; failures (an empty image, an unknown type) are reported through
+// `fail` and give nullopt. A zfile or shadow display with another mode than "z" is warned about.
+template <typename Fail>
+std::optional<DisplayKind> display_kind(const DisplaySpec& spec, const PixelRect& window,
+                                        base::Diagnostics& diagnostics, const Fail& fail) {
+  if (window.empty()) {
+    fail("the image is empty (crop window selects no pixel)");
+    return std::nullopt;
+  }
   const bool shadow_map = spec.type == "shadow" || spec.type == "shadowmap";
   if (spec.type == "zfile" || shadow_map) {
     if (spec.mode != "z") {
@@ -326,8 +355,7 @@ bool write_display(const FinishedImage& img, const DisplaySpec& spec,
       msg += "' ignored";
       diagnostics.warning(base::ErrorCode::consistency, spec.loc, std::move(msg));
     }
-    if (!write_depth_display(img, spec, matrices, shadow_map, &error)) return fail(error);
-    return true;
+    return shadow_map ? DisplayKind::shadow : DisplayKind::zfile;
   }
   static constexpr const char* file_types[] = {"file",    "tiff", "framebuffer",
                                                "openexr", "exr",  "png"};
@@ -337,14 +365,18 @@ bool write_display(const FinishedImage& img, const DisplaySpec& spec,
     std::string why = "display type '";
     why += spec.type;
     why += "' is not supported (file, tiff, framebuffer, openexr, exr, png, zfile, shadow)";
-    return fail(why);
+    fail(why);
+    return std::nullopt;
   }
-  auto di = display_image(img, spec, settings, aovs, &error);
-  if (!di) return fail(error);
-  di->options.compression = spec.compression;
-  // The extension picks the format when it names one; otherwise (RenderMan's "ri.pic", a name
-  // without extension) the display type does: file, tiff and framebuffer mean TIFF. image::write
-  // chooses by extension, so such files are written under a name with the right one and renamed.
+  return DisplayKind::file;
+}
+
+// Writes a finished display image under spec.name. The extension picks the format when it names
+// one; otherwise (RenderMan's "ri.pic", a name without extension) the display type does: file,
+// tiff and framebuffer mean TIFF. image::write chooses by extension, so such files are written
+// under a name with the right one and renamed.
+template <typename Fail>
+bool write_image_file(const DisplaySpec& spec, const DisplayImage& di, const Fail& fail) {
   const std::string ext = lower_extension(spec.name);
   static constexpr const char* image_extensions[] = {"tif",  "tiff", "exr", "png", "jpg",
                                                      "jpeg", "tx",   "tex", "hdr", "tga",
@@ -353,7 +385,7 @@ bool write_display(const FinishedImage& img, const DisplaySpec& spec,
   for (const char* e : image_extensions) by_extension = by_extension || ext == e;
   try {
     if (by_extension) {
-      image::write(spec.name, di->pixels, di->options);
+      image::write(spec.name, di.pixels, di.options);
       return true;
     }
     std::string staged = spec.name;
@@ -361,7 +393,7 @@ bool write_display(const FinishedImage& img, const DisplaySpec& spec,
     staged += spec.type == "openexr" || spec.type == "exr" ? "exr"
               : spec.type == "png"                         ? "png"
                                                            : "tif";
-    image::write(staged, di->pixels, di->options);
+    image::write(staged, di.pixels, di.options);
     if (std::rename(staged.c_str(), spec.name.c_str()) != 0) {
       std::remove(staged.c_str());
       std::string why = "cannot rename the finished file onto '";
@@ -375,14 +407,129 @@ bool write_display(const FinishedImage& img, const DisplaySpec& spec,
   return true;
 }
 
+// The diagnostic of a display that cannot be written; returns false.
+bool display_failure(const DisplaySpec& spec, const std::string& why,
+                     base::Diagnostics& diagnostics) {
+  std::string msg = "Display: '";
+  msg += spec.name;
+  msg += "': ";
+  msg += why;
+  diagnostics.error(base::ErrorCode::system, spec.loc, std::move(msg));
+  return false;
+}
+
+}  // namespace
+
+std::optional<DisplayImage> display_image(const FinishedImage& img, const DisplaySpec& spec,
+                                          const OutputSettings& settings,
+                                          const std::vector<AovChannel>& aovs, std::string* error) {
+  auto f = start_display(img.window, spec, settings, aovs, error);
+  if (!f) return std::nullopt;
+  fill_display(*f, img, settings);
+  return std::move(f->out);
+}
+
+bool write_display(const FinishedImage& img, const DisplaySpec& spec,
+                   const OutputSettings& settings, const std::vector<AovChannel>& aovs,
+                   const DisplayMatrices& matrices, base::Diagnostics& diagnostics) {
+  auto fail = [&](const std::string& why) { return display_failure(spec, why, diagnostics); };
+  const auto kind = display_kind(spec, img.window, diagnostics, fail);
+  if (!kind) return false;
+  std::string error;
+  if (*kind != DisplayKind::file) {
+    if (!write_depth_display(depth_map_of(img, matrices), spec, *kind == DisplayKind::shadow,
+                             &error))
+      return fail(error);
+    return true;
+  }
+  auto di = display_image(img, spec, settings, aovs, &error);
+  if (!di) return fail(error);
+  return write_image_file(spec, *di, fail);
+}
+
 size_t write_displays(const Framebuffer& fb, const std::vector<DisplaySpec>& displays,
                       const OutputSettings& settings, const std::vector<AovChannel>& aovs,
                       const DisplayMatrices& matrices, base::Diagnostics& diagnostics) {
   if (displays.empty()) return 0;
-  const FinishedImage img = finish(fb, settings);
-  size_t written = 0;
+  const PixelRect window = fb.window.empty() ? PixelRect{} : fb.window;
+  const int finished_channels = finished_layout::aovs + (fb.channels - sample_layout::aovs);
+  // Finishing strip by strip into every display's image at once keeps only the display images
+  // and one strip, not a whole finished copy of the frame besides. When the displays together
+  // hold more channels than the finished image and the largest display (several copies of
+  // the same channels), finishing the frame once and making one display at a time needs less.
+  int total = 0, largest = 0;
   for (const DisplaySpec& d : displays) {
-    written += write_display(img, d, settings, aovs, matrices, diagnostics) ? 1 : 0;
+    std::string ignored;
+    const auto ch = display_channels(d.mode, aovs, &ignored);
+    const bool depth = d.type == "zfile" || d.type == "shadow" || d.type == "shadowmap";
+    const int n = depth ? 1 : ch ? static_cast<int>(ch->size()) : 0;
+    total += n;
+    largest = std::max(largest, n);
+  }
+  size_t written = 0;
+  if (window.empty() || total > finished_channels + largest) {
+    const FinishedImage img = finish(fb, settings);
+    for (const DisplaySpec& d : displays) {
+      written += write_display(img, d, settings, aovs, matrices, diagnostics) ? 1 : 0;
+    }
+    return written;
+  }
+  struct Pending {
+    const DisplaySpec* spec = nullptr;
+    DisplayKind kind = DisplayKind::file;
+    std::optional<DisplayFill> fill;
+    image::DepthMap depth;
+  };
+  std::vector<Pending> pending;
+  for (const DisplaySpec& d : displays) {
+    auto fail = [&](const std::string& why) { return display_failure(d, why, diagnostics); };
+    const auto kind = display_kind(d, window, diagnostics, fail);
+    if (!kind) continue;
+    Pending p;
+    p.spec = &d;
+    p.kind = *kind;
+    if (*kind == DisplayKind::file) {
+      std::string error;
+      p.fill = start_display(window, d, settings, aovs, &error);
+      if (!p.fill) {
+        fail(error);
+        continue;
+      }
+    } else {
+      p.depth = start_depth_map(window, matrices);
+    }
+    pending.push_back(std::move(p));
+  }
+  if (pending.empty()) return 0;
+  // About a megabyte of finished floats a strip; finish() gives each pixel exactly as the
+  // whole-frame finish does, and calls the imager once per pixel in row order.
+  const size_t row_floats =
+      static_cast<size_t>(window.width()) * static_cast<size_t>(finished_channels);
+  const int rows = static_cast<int>(std::max<size_t>(1, (size_t{1} << 18) / row_floats));
+  for (int y = window.y0; y < window.y1; y += rows) {
+    const PixelRect strip{window.x0, y, window.x1, std::min(window.y1, y + rows)};
+    const FinishedImage part = finish(fb, settings, strip);
+    for (Pending& p : pending) {
+      if (p.fill)
+        fill_display(*p.fill, part, settings);
+      else
+        fill_depth(p.depth, window, part);
+    }
+  }
+  for (Pending& p : pending) {
+    const DisplaySpec& d = *p.spec;
+    auto fail = [&](const std::string& why) { return display_failure(d, why, diagnostics); };
+    bool ok = false;
+    if (p.fill) {
+      ok = write_image_file(d, p.fill->out, fail);
+      p.fill.reset();  // each image is released once written
+    } else {
+      std::string error;
+      ok = write_depth_display(p.depth, d, p.kind == DisplayKind::shadow, &error);
+      if (!ok) fail(error);
+      p.depth = image::DepthMap{};
+    }
+    written += ok ? 1 : 0;
   }
   return written;
 }

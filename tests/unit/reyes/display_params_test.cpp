@@ -13,7 +13,9 @@
 
 #include "base/diagnostics.h"
 #include "image/image.h"
+#include "reyes/display.h"
 #include "reyes/render_stream.h"
+#include "reyes_test_util.h"
 
 namespace {
 
@@ -159,6 +161,48 @@ TEST_F(DisplayParams, CompressionReachesTheFile) {
   auto in = OIIO::ImageInput::open(path("c.tif"));
   ASSERT_TRUE(in);
   EXPECT_EQ(in->spec().get_string_attribute("compression"), "lzw");
+}
+
+// write_displays finishes the frame in strips of rows (about 1 MB of floats each: 109 rows of
+// a 300-pixel-wide frame, so 4 strips here, the last one partial) straight into each display.
+// Its files must hold exactly what one whole-frame finish() and write_display() give, dither
+// (a per-pixel value), the background imager and a zfile included.
+TEST_F(DisplayParams, StripsGiveTheWholeFrameResult) {
+  auto s = reyes_test::exact_settings(300, 400);
+  const std::vector<reyes::ShadedGrid> grids = {
+      reyes_test::rect_grid(-2, -2, 302, 150, 5, {0.2f, 0.4f, 0.6f}),
+      reyes_test::rect_grid(40, 100, 260, 390, 3, {0.3f, 0.7f, 0.1f}, 0.5f),
+  };
+  const reyes::Framebuffer fb = reyes_test::render(s, grids);
+  reyes::OutputSettings out;  // default dither 0.5: codes of 0.3·255 = 76.5 depend on ξ
+  out.imager = reyes::background_imager({0.1f, 0.1f, 0.1f});
+  out.seed = 7;
+  base::CollectingSink sink;
+  base::Diagnostics diag(sink);
+  const reyes::DisplayMatrices matrices;
+  std::vector<reyes::DisplaySpec> displays = {
+      reyes::DisplaySpec::from_request(path("strips.tif"), "file", "rgba"),
+      reyes::DisplaySpec::from_request(path("strips.z"), "zfile", "z")};
+  ASSERT_EQ(reyes::write_displays(fb, displays, out, {}, matrices, diag), 2u);
+  const reyes::FinishedImage whole = reyes::finish(fb, out);
+  displays[0].name = path("whole.tif");
+  displays[1].name = path("whole.z");
+  for (const auto& d : displays)
+    ASSERT_TRUE(reyes::write_display(whole, d, out, {}, matrices, diag));
+  EXPECT_TRUE(sink.messages.empty());
+  const image::Image a = image::read(path("strips.tif"));
+  const image::Image b = image::read(path("whole.tif"));
+  ASSERT_EQ(a.width, 300);
+  ASSERT_EQ(a.height, 400);
+  EXPECT_TRUE(a.pixels == b.pixels);
+  // By hand: the opaque top band is exact whatever ξ (51, 102, 153 are whole codes).
+  EXPECT_NEAR(a.at(10, 10, 0) * 255.0, 51, 0.01);
+  EXPECT_NEAR(a.at(10, 10, 2) * 255.0, 153, 0.01);
+  std::ifstream za(path("strips.z"), std::ios::binary), zb(path("whole.z"), std::ios::binary);
+  const std::string zfile_a((std::istreambuf_iterator<char>(za)), std::istreambuf_iterator<char>());
+  const std::string zfile_b((std::istreambuf_iterator<char>(zb)), std::istreambuf_iterator<char>());
+  EXPECT_GT(zfile_a.size(), 300u * 400u * 4u);
+  EXPECT_TRUE(zfile_a == zfile_b);
 }
 
 }  // namespace
