@@ -95,8 +95,12 @@ bool write_display(const FinishedImage& img, const DisplaySpec& spec,
                    const OutputSettings& settings, const std::vector<AovChannel>& aovs,
                    const DisplayMatrices& matrices, base::Diagnostics& diagnostics);
 
-// Finishes `fb` once (finish()) and writes every display; returns how many were written.
-// Failures are reported per display and do not stop the others.
+// Finishes `fb` once and writes every display; returns how many were written. Failures are
+// reported per display and do not stop the others. The frame is finished in strips of rows
+// (finish(fb, settings, rect)) straight into every display's image, so no whole finished copy of
+// the frame is kept besides the display images; when the displays repeat channels so much that
+// their images together outweigh that copy plus the largest of them, the frame is finished
+// whole and the displays are made one at a time. The files are the same either way.
 size_t write_displays(const Framebuffer& fb, const std::vector<DisplaySpec>& displays,
                       const OutputSettings& settings, const std::vector<AovChannel>& aovs,
                       const DisplayMatrices& matrices, base::Diagnostics& diagnostics);
