@@ -15,6 +15,37 @@ struct GridRunner::Light {
   LightSample sample;
 };
 
+namespace {
+
+constexpr const char* kGlobalNames[kGlobalCount] = {
+    "P", "N", "Ng", "dPdu", "dPdv", "dPdtime", "I", "Cs", "Os", "u", "v", "du", "dv", "s", "t"};
+
+// Whether load_globals gives `sh` the global `g`: one rule for loading and for needs(), so the
+// two cannot disagree.
+bool loads(const Shader& sh, Global g) {
+  // The lighting functions read P and N of a surface or volume whether it names them or not;
+  // the derivative builtins (and faceforward) read du, dv and Ng through the call context.
+  const bool lit = sh.program().kind != ShaderKind::light;
+  const bool grid = lit || sh.uses_grid();
+  switch (g) {
+    case Global::P:
+    case Global::N:
+      return lit || sh.reads(global_name(g));
+    case Global::Ng:
+    case Global::du:
+    case Global::dv:
+      return grid || sh.reads(global_name(g));
+    default:
+      return sh.reads(global_name(g));
+  }
+}
+
+}  // namespace
+
+const char* global_name(Global g) {
+  return kGlobalNames[static_cast<int>(g)];
+}
+
 GridGlobals GridGlobals::harness_default(int usize, int vsize) {
   GridGlobals g;
   g.usize = std::max(1, usize);
@@ -74,6 +105,18 @@ GridRunner::GridRunner(const ShaderSet& shaders, int usize, int vsize)
     (inst->shader->directional() ? directional_ : ambient_)
         .push_back(static_cast<int>(lights_.size()));
     lights_.push_back(std::move(l));
+  }
+  for (int k = 0; k < kGlobalCount; ++k) {
+    const Global g = static_cast<Global>(k);
+    bool after = false;
+    for (const Instance* inst : {set_.surface, set_.atmosphere}) {
+      if (inst != nullptr && loads(*inst->shader, g)) after = true;
+    }
+    for (const auto& l : lights_) {
+      if (loads(*l->instance->shader, g)) after = true;
+    }
+    needed_after_displacement_[k] = after;
+    needed_[k] = after || (set_.displacement != nullptr && loads(*set_.displacement->shader, g));
   }
 }
 
@@ -150,29 +193,25 @@ void get(builtins::Value v, std::vector<float>& out, int n) {
 void GridRunner::load_globals(Machine& m, const GridGlobals& g) {
   const int n = g.npoints();
   const Shader& sh = m.shader();
-  auto vec = [&](const char* name, const std::vector<float>& data, int per) {
-    if (sh.reads(name)) put(m.global(name), data, per, n);
+  // Only what the shader reads (see loads()); the rest of its storage stays zero.
+  auto vec = [&](Global which, const std::vector<float>& data, int per) {
+    if (loads(sh, which)) put(m.global(global_name(which)), data, per, n);
   };
-  // The lighting functions read P and N of a surface or volume whether it names them or not;
-  // the derivative builtins read du, dv and Ng through the call context.
-  const bool lit = sh.program().kind != ShaderKind::light;
-  // Builtins such as faceforward read Ng through the call context too.
-  const bool grid = lit || sh.uses_grid();
-  if (lit || sh.reads("P")) put(m.global("P"), g.P, 3, n);
-  if (lit || sh.reads("N")) put(m.global("N"), g.N, 3, n);
-  if (grid || sh.reads("Ng")) put(m.global("Ng"), g.Ng, 3, n);
-  vec("dPdu", g.dPdu, 3);
-  vec("dPdv", g.dPdv, 3);
-  vec("dPdtime", g.dPdtime, 3);
-  vec("I", g.I, 3);
-  vec("Cs", g.Cs, 3);
-  vec("Os", g.Os, 3);
-  vec("u", g.u, 1);
-  vec("v", g.v, 1);
-  if (grid || sh.reads("du")) put(m.global("du"), g.du, 1, n);
-  if (grid || sh.reads("dv")) put(m.global("dv"), g.dv, 1, n);
-  vec("s", g.s, 1);
-  vec("t", g.t, 1);
+  vec(Global::P, g.P, 3);
+  vec(Global::N, g.N, 3);
+  vec(Global::Ng, g.Ng, 3);
+  vec(Global::dPdu, g.dPdu, 3);
+  vec(Global::dPdv, g.dPdv, 3);
+  vec(Global::dPdtime, g.dPdtime, 3);
+  vec(Global::I, g.I, 3);
+  vec(Global::Cs, g.Cs, 3);
+  vec(Global::Os, g.Os, 3);
+  vec(Global::u, g.u, 1);
+  vec(Global::v, g.v, 1);
+  vec(Global::du, g.du, 1);
+  vec(Global::dv, g.dv, 1);
+  vec(Global::s, g.s, 1);
+  vec(Global::t, g.t, 1);
   put_uniform(m.global("E"), g.E, 3, n);
   put_uniform(m.global("time"), &g.time, 1, n);
   put_uniform(m.global("dtime"), &g.dtime, 1, n);
@@ -181,8 +220,10 @@ void GridRunner::load_globals(Machine& m, const GridGlobals& g) {
 }
 
 // After displacement: dPdu, dPdv by the grid differences of 6.2 (centred, one-sided edges of
-// second order), Ng = dPdu ^ dPdv oriented like the old Ng, I = P - E.
-void GridRunner::recompute_geometry(GridGlobals& g) const {
+// second order), Ng = dPdu ^ dPdv oriented like the old Ng, I = P - E. dPdu, dPdv and I are
+// stored only when a later shader reads them (Ng always: lighting reads it); otherwise they
+// are left empty, which reads as zero.
+void GridRunner::recompute_geometry(GridGlobals& g) {
   const int nu = g.usize, nv = g.vsize, n = g.npoints();
   auto diff = [&](int i, int j, bool along_u, int c) -> float {
     const int len = along_u ? nu : nv;
@@ -200,10 +241,20 @@ void GridRunner::recompute_geometry(GridGlobals& g) const {
     return 0.5f * (at(k + 1) - at(k - 1));
   };
   std::vector<float> old_ng = g.Ng;
-  g.dPdu.assign(static_cast<size_t>(n) * 3, 0.0f);
-  g.dPdv.assign(static_cast<size_t>(n) * 3, 0.0f);
-  g.Ng.assign(static_cast<size_t>(n) * 3, 0.0f);
-  g.I.assign(static_cast<size_t>(n) * 3, 0.0f);
+  const size_t floats = static_cast<size_t>(n) * 3;
+  auto keep = [&](Global which, std::vector<float>& out) {
+    if (needed_after_displacement_[static_cast<int>(which)]) {
+      out.assign(floats, 0.0f);
+      return true;
+    }
+    out.clear();
+    stats_.geometry_skipped += static_cast<uint64_t>(n);
+    return false;
+  };
+  const bool want_dpdu = keep(Global::dPdu, g.dPdu);
+  const bool want_dpdv = keep(Global::dPdv, g.dPdv);
+  const bool want_i = keep(Global::I, g.I);
+  g.Ng.assign(floats, 0.0f);
   for (int j = 0; j < nv; ++j) {
     for (int i = 0; i < nu; ++i) {
       const int k = j * nu + i;
@@ -213,9 +264,9 @@ void GridRunner::recompute_geometry(GridGlobals& g) const {
       for (int c = 0; c < 3; ++c) {
         a[c] = du != 0 ? diff(i, j, true, c) / du : 0.0f;
         b[c] = dv != 0 ? diff(i, j, false, c) / dv : 0.0f;
-        g.dPdu[3 * k + c] = a[c];
-        g.dPdv[3 * k + c] = b[c];
-        g.I[3 * k + c] = g.P[3 * k + c] - g.E[c];
+        if (want_dpdu) g.dPdu[3 * k + c] = a[c];
+        if (want_dpdv) g.dPdv[3 * k + c] = b[c];
+        if (want_i) g.I[3 * k + c] = g.P[3 * k + c] - g.E[c];
       }
       float ng[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
                      a[0] * b[1] - a[1] * b[0]};
@@ -234,6 +285,11 @@ bool GridRunner::run(const GridGlobals& globals, const RunOptions& options) {
   opt_.environment = this;
   bool ok = true;
   const int n = usize_ * vsize_;
+  ++stats_.grids;
+  stats_.points += static_cast<uint64_t>(n);
+  for (bool needed : needed_) {
+    if (!needed) stats_.globals_skipped += static_cast<uint64_t>(n);
+  }
   // The caller's globals are used in place; a displacement works on a copy.
   const GridGlobals* gp = &globals;
   if (displacement_) {

@@ -3,6 +3,7 @@
 // same grid by the surface's lighting calls and cached per illuminance position.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,6 +31,24 @@ struct GridGlobals {
   static GridGlobals harness_default(int usize, int vsize);
 };
 
+// The per-point globals of GridGlobals, which a grid's shaders may or may not read.
+enum class Global : uint8_t { P, N, Ng, dPdu, dPdv, dPdtime, I, Cs, Os, u, v, du, dv, s, t };
+inline constexpr int kGlobalCount = 15;
+// The RSL name of `g` ("dPdu", ...).
+const char* global_name(Global g);
+
+// What the runs of one GridRunner left out because no shader needed it (render --stats).
+struct RunStats {
+  uint64_t grids = 0;   // runs
+  uint64_t points = 0;  // shading points over those runs
+  // Per-point globals no shader of the grid reads (GridRunner::needs is false), one per global
+  // and point: no machine is given them, and the renderer need not compute them.
+  uint64_t globals_skipped = 0;
+  // After a displacement: dPdu, dPdv and I values (one per global and point) not recomputed
+  // because no later shader (surface, atmosphere, lights) reads them.
+  uint64_t geometry_skipped = 0;
+};
+
 // The shaders of one primitive. Null entries do not run.
 struct ShaderSet {
   const Instance* displacement = nullptr;
@@ -45,6 +64,13 @@ class GridRunner final : public Environment {
 
   // Names of the globals the shaders read (P, N, s, ...): what the renderer must compute.
   std::vector<std::string> globals_read() const;
+  // True when some shader of the set is given `g` when it runs: it names it, or it is read
+  // implicitly (the lighting functions read P and N of a surface or volume; derivatives and
+  // faceforward read du, dv and Ng). When false, run() never reads that array of GridGlobals,
+  // so the renderer may leave it empty.
+  bool needs(Global g) const { return needed_[static_cast<int>(g)]; }
+  // Counts over every run() of this runner.
+  const RunStats& stats() const { return stats_; }
 
   // Runs the grid. `options.environment` is ignored (the runner is the environment). Returns
   // false when a shader reported a run-time error. `globals` must stay alive until the next
@@ -85,10 +111,13 @@ class GridRunner final : public Environment {
   struct Light;
   const LightSample* evaluate(Light& light, const builtins::Value& position);
   void load_globals(Machine& m, const GridGlobals& g);
-  void recompute_geometry(GridGlobals& g) const;
+  void recompute_geometry(GridGlobals& g);
 
   ShaderSet set_;
   int usize_, vsize_;
+  bool needed_[kGlobalCount] = {};
+  bool needed_after_displacement_[kGlobalCount] = {};  // by surface, atmosphere and lights
+  RunStats stats_;
   std::unique_ptr<Machine> displacement_, surface_, atmosphere_;
   std::vector<std::unique_ptr<Light>> lights_;
   std::vector<int> directional_, ambient_;  // indices into lights_
