@@ -1,9 +1,11 @@
 #include "reyes/hider.h"
 
 #include <algorithm>
+#include <bit>
 #include <cfloat>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 
 namespace reyes {
 
@@ -14,10 +16,32 @@ struct Vec2 {
   float y;
 };
 
-// One edge of a triangle as e(x, y) = a·x + b·y + c, positive inside. The coefficients are
-// computed from the edge's endpoints in a canonical order and then negated as needed, so two
-// triangles sharing an edge evaluate exactly opposite values: no sample on a shared edge is
-// counted twice or lost.
+// The line through two points as ea·x + eb·y + ec, the coefficients computed with the
+// endpoints in a canonical order (lexicographically smaller first): the same bits whichever
+// way round the points come, so that the edges of neighbouring triangles are exact negatives.
+struct Line {
+  float a = 0;
+  float b = 0;
+  float c = 0;
+  bool swapped = false;  // the points were given greater first
+  float at(float x, float y) const { return a * x + b * y + c; }
+};
+
+[[gnu::always_inline]] inline Line make_line(const Vec2& p, const Vec2& q) {
+  const bool swap = q.x < p.x || (q.x == p.x && q.y < p.y);
+  const Vec2& lo = swap ? q : p;
+  const Vec2& hi = swap ? p : q;
+  Line l;
+  l.a = lo.y - hi.y;
+  l.b = hi.x - lo.x;
+  l.c = -(l.a * lo.x + l.b * lo.y);
+  l.swapped = swap;
+  return l;
+}
+
+// One edge of a triangle as e(x, y) = a·x + b·y + c, positive inside: a line's coefficients
+// times ±1, which is exact, so two triangles sharing an edge evaluate exactly opposite values
+// and no sample on a shared edge is counted twice or lost.
 struct Edge {
   float a = 0;
   float b = 0;
@@ -27,18 +51,15 @@ struct Edge {
   bool inside(float e) const { return e > 0 || (e == 0 && owns_ties); }
 };
 
-Edge make_edge(const Vec2& p, const Vec2& q, float orient) {
-  const bool swap = q.x < p.x || (q.x == p.x && q.y < p.y);
-  const Vec2& lo = swap ? q : p;
-  const Vec2& hi = swap ? p : q;
-  const float ea = lo.y - hi.y;
-  const float eb = hi.x - lo.x;
-  const float ec = -(ea * lo.x + eb * lo.y);
-  const float sign = swap ? -orient : orient;
+// The edge p → q of a triangle of orientation `orient` (±1), on `line` made from (p, q), or
+// from (q, p) when `reversed`.
+[[gnu::always_inline]] inline Edge directed(const Line& line, bool reversed, const Vec2& p,
+                                            const Vec2& q, float orient) {
+  const float sign = line.swapped != reversed ? -orient : orient;
   Edge e;
-  e.a = sign * ea;
-  e.b = sign * eb;
-  e.c = sign * ec;
+  e.a = sign * line.a;
+  e.b = sign * line.b;
+  e.c = sign * line.c;
   // The fill rule: of the two triangles sharing an edge, which run along it in opposite
   // directions once both are oriented positively, the one going down (or right) owns it.
   const float dx = (q.x - p.x) * orient;
@@ -47,28 +68,30 @@ Edge make_edge(const Vec2& p, const Vec2& q, float orient) {
   return e;
 }
 
-// A triangle of a micropolygon with the (u, v) of its corners inside the micropolygon, so that
-// samples can interpolate the four vertices bilinearly.
+// A triangle of a micropolygon: t1 = corners (0, 1, 2), t2 = corners (0, 2, 3) of the quad
+// (i,j), (i+1,j), (i+1,j+1), (i,j+1), split along the 0–2 diagonal.
 struct Triangle {
   Edge e[3];  // e[k] is the edge opposite corner k
   float z[3];
-  Vec2 uv[3];
   float inv_area = 0;
   bool valid = false;
 };
 
-Triangle make_triangle(const Vec2 (&p)[4], const float (&z)[4], int i0, int i1, int i2) {
-  static constexpr Vec2 corner_uv[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+// `area` is the signed area (twice) of corners c0, c1, c2; l[k] the line of edge k (opposite
+// corner k), made from its endpoints reversed when r[k].
+[[gnu::always_inline]] inline Triangle make_triangle(const Vec2& c0, const Vec2& c1, const Vec2& c2,
+                                                     float area, const Line* const (&l)[3],
+                                                     const bool (&r)[3], float z0, float z1,
+                                                     float z2) {
   Triangle t;
-  const int idx[3] = {i0, i1, i2};
-  const float area = make_edge(p[i0], p[i1], 1).at(p[i2].x, p[i2].y);
   if (!(area != 0) || !std::isfinite(area)) return t;  // degenerate (or NaN)
   const float orient = area > 0 ? 1.0f : -1.0f;
-  for (int k = 0; k < 3; ++k) {
-    t.e[k] = make_edge(p[idx[(k + 1) % 3]], p[idx[(k + 2) % 3]], orient);
-    t.z[k] = z[idx[k]];
-    t.uv[k] = corner_uv[idx[k]];
-  }
+  t.e[0] = directed(*l[0], r[0], c1, c2, orient);
+  t.e[1] = directed(*l[1], r[1], c2, c0, orient);
+  t.e[2] = directed(*l[2], r[2], c0, c1, orient);
+  t.z[0] = z0;
+  t.z[1] = z1;
+  t.z[2] = z2;
   t.inv_area = 1 / std::fabs(area);
   t.valid = true;
   return t;
@@ -98,39 +121,107 @@ int floor_int(float x) {
 
 // NaN → 0.
 float clamp01(float x) {
-  return x > 0 ? (x < 1 ? x : 1) : 0;
+  return std::min(1.0f, std::max(0.0f, x));  // max(0, NaN) is 0
 }
 
-// The sub-cells [k/n, (k+1)/n] of a pixel that [lo, hi] (pixel-relative) can touch, widened a
-// little against rounding: samples lie inside their own sub-cell (SamplePattern).
-void cell_range(float lo, float hi, int n, int& k0, int& k1) {
-  const float fn = static_cast<float>(n);
-  lo = std::clamp(lo, -1.0f, 2.0f);  // keeps the conversions below defined
-  hi = std::clamp(hi, -1.0f, 2.0f);
-  // Truncation equals floor for the non-negative values that matter; a negative lower end
-  // clamps to 0, a negative upper end only adds a cell the bound test rejects.
-  k0 = std::max(0, static_cast<int>(lo * fn - 1e-3f));
-  k1 = std::min(n - 1, static_cast<int>(hi * fn + 1e-3f));
+// Side codes of a vertex against the region: a micropolygon whose four vertices share a bit
+// lies wholly on that side and reaches none of its samples (which lie inside their pixels).
+constexpr uint8_t left_of = 1;
+constexpr uint8_t right_of = 2;
+constexpr uint8_t above = 4;
+constexpr uint8_t below = 8;
+constexpr uint8_t sides = 15;
+constexpr uint8_t not_finite = 16;  // x, y or z is infinite or NaN
+
+// The number of bits set in a 4-bit mask (a table in one constant: no popcount instruction on
+// baseline x86-64).
+inline unsigned popcount4(unsigned bits) {
+  return static_cast<unsigned>((0x4332322132212110ULL >> (4 * bits)) & 0xF);
 }
+
+// Four lanes of floats / lane masks (GCC vector extensions: SSE on x86-64, NEON on ARM). The
+// arithmetic is IEEE single precision lane by lane, bit-identical to the scalar code.
+using f4 = float __attribute__((vector_size(16)));
+using i4 = int32_t __attribute__((vector_size(16)));
+
+inline f4 load4(const float* p) {
+  f4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store4(float* p, f4 v) {
+  std::memcpy(p, &v, sizeof v);
+}
+inline f4 splat(float x) {
+  return f4{x, x, x, x};
+}
+inline i4 splat_mask(bool b) {
+  const int32_t m = b ? -1 : 0;
+  return i4{m, m, m, m};
+}
+// Bit l set when lane l of m is set.
+inline unsigned mask_bits(i4 m) {
+#if defined(__SSE2__)
+  return static_cast<unsigned>(__builtin_ia32_movmskps(reinterpret_cast<f4>(m)));
+#else
+  unsigned bits = 0;
+  for (int l = 0; l < 4; ++l) bits |= (m[l] != 0 ? 1u : 0u) << l;
+  return bits;
+#endif
+}
+
+// lanes_below[n]: lanes 0 … n − 1 set.
+constexpr i4 lanes_below[5] = {
+    {0, 0, 0, 0}, {-1, 0, 0, 0}, {-1, -1, 0, 0}, {-1, -1, -1, 0}, {-1, -1, -1, -1}};
+
+// An Edge broadcast to four lanes.
+struct Edge4 {
+  f4 a;
+  f4 b;
+  f4 c;
+  i4 owns;
+  explicit Edge4(const Edge& e)
+      : a(splat(e.a)), b(splat(e.b)), c(splat(e.c)), owns(splat_mask(e.owns_ties)) {}
+  f4 at(f4 x, f4 y) const { return a * x + b * y + c; }
+  i4 inside(f4 e) const { return (e > 0) | ((e == 0) & owns); }
+};
 
 }  // namespace
 
 BucketHider::BucketHider(const HiderSettings& settings, const SamplePattern& pattern,
                          PixelRect region)
-    : settings_(settings), pattern_(pattern), per_pixel_(pattern.per_pixel()) {
+    : settings_(settings),
+      pattern_(pattern),
+      per_pixel_(pattern.per_pixel()),
+      far_clip_(std::min(settings.far_clip, FLT_MAX)) {
   aov_floats_ = 0;
   for (const AovChannel& a : settings_.aovs) aov_floats_ += a.size;
   stride_ = sample_layout::aovs + aov_floats_;
+  // The offsets of every pattern with x and y apart, for reset()'s vectorisable copy.
+  const size_t offsets =
+      static_cast<size_t>(pattern_.pattern_count()) * static_cast<size_t>(per_pixel_);
+  pattern_x_.resize(offsets);
+  pattern_y_.resize(offsets);
+  for (size_t q = 0; q < offsets; ++q) {
+    pattern_x_[q] = pattern_.offsets(0)[2 * q];
+    pattern_y_[q] = pattern_.offsets(0)[2 * q + 1];
+  }
   reset(region);
 }
 
 void BucketHider::reset(PixelRect region) {
   region_ = region;
-  const size_t pixels =
-      static_cast<size_t>(region_.width()) * static_cast<size_t>(region_.height());
+  const int w = region_.width();
+  const int h = region_.height();
+  const int xs = pattern_.xsamples();
+  const int ys = pattern_.ysamples();
+  sub_w_ = w * xs;
+  sub_h_ = h * ys;
+  const size_t pixels = static_cast<size_t>(w) * static_cast<size_t>(h);
   const size_t n = pixels * static_cast<size_t>(per_pixel_);
-  opaque_.assign(n, Opaque{FLT_MAX, 0, {0, 0, 0}, false, false});
-  opaque_aovs_.assign(n * static_cast<size_t>(aov_floats_), 0.0f);
+  const size_t stride = static_cast<size_t>(stride_);
+  // Padded by 4 for the 4-wide loads at the end of the last row.
+  depth_.assign(n + 4, INFINITY);
   fragments_.clear();
   fragment_aovs_.clear();
   pixel_pattern_.resize(pixels);
@@ -140,21 +231,110 @@ void BucketHider::reset(PixelRect region) {
       pixel_pattern_[at++] = pattern_.pattern_of(x, y);
     }
   }
+  sample_x_.resize(n + 4);
+  sample_y_.resize(n + 4);
+  size_t k = 0;
+  for (int py = 0; py < h; ++py) {
+    const float fy = static_cast<float>(region_.y0 + py);
+    for (int sj = 0; sj < ys; ++sj) {
+      for (int px = 0; px < w; ++px) {
+        const size_t first = static_cast<size_t>(pixel_pattern_[static_cast<size_t>(py * w + px)]) *
+                                 static_cast<size_t>(per_pixel_) +
+                             static_cast<size_t>(sj * xs);
+        const float* ox = pattern_x_.data() + first;
+        const float* oy = pattern_y_.data() + first;
+        const float fx = static_cast<float>(region_.x0 + px);
+        float* dx = sample_x_.data() + k;
+        float* dy = sample_y_.data() + k;
+        for (int si = 0; si < xs; ++si) {
+          dx[si] = fx + ox[si];
+          dy[si] = fy + oy[si];
+        }
+        k += static_cast<size_t>(xs);
+      }
+    }
+  }
+  // NaN padding fails every bound test.
+  for (size_t q = n; q < n + 4; ++q) sample_x_[q] = sample_y_[q] = std::nanf("");
+  row_out_.resize(static_cast<size_t>(sub_h_));
+  for (int ky = 0; ky < sub_h_; ++ky) {
+    row_out_[static_cast<size_t>(ky)] =
+        (static_cast<size_t>(ky / ys) * static_cast<size_t>(w) * static_cast<size_t>(per_pixel_) +
+         static_cast<size_t>((ky % ys) * xs)) *
+        stride;
+  }
+  col_out_.resize(static_cast<size_t>(sub_w_));
+  for (int kx = 0; kx < sub_w_; ++kx) {
+    col_out_[static_cast<size_t>(kx)] =
+        (static_cast<size_t>(kx / xs) * static_cast<size_t>(per_pixel_) +
+         static_cast<size_t>(kx % xs)) *
+        stride;
+  }
+  // Every sample starts empty: no colour, no opacity, depth FLT_MAX, AOVs 0.
+  resolved_.resize(n * stride);
+  float* r = resolved_.data();
+  if (stride == 8) {
+    for (size_t q = 0; q < n; ++q) {
+      float* o = r + 8 * q;
+      for (int c = 0; c < 8; ++c) o[c] = c == sample_layout::depth ? FLT_MAX : 0.0f;
+    }
+  } else {
+    for (size_t q = 0; q < n; ++q) {
+      float* o = r + stride * q;
+      std::fill(o, o + stride, 0.0f);
+      o[sample_layout::depth] = FLT_MAX;
+    }
+  }
+  // Monotone extents of the sample columns and rows (see col_hi_), which turn a bound into
+  // exactly the sub-cell columns and rows that can hold a sample inside it.
+  col_lo_.resize(static_cast<size_t>(sub_w_));
+  col_hi_.resize(static_cast<size_t>(sub_w_));
+  row_lo_.resize(static_cast<size_t>(sub_h_));
+  row_hi_.resize(static_cast<size_t>(sub_h_));
+  std::fill(col_lo_.begin(), col_lo_.end(), INFINITY);
+  std::fill(col_hi_.begin(), col_hi_.end(), -INFINITY);
+  for (int ky = 0; ky < sub_h_; ++ky) {
+    const float* rx = sample_x_.data() + static_cast<size_t>(ky) * static_cast<size_t>(sub_w_);
+    const float* ry = sample_y_.data() + static_cast<size_t>(ky) * static_cast<size_t>(sub_w_);
+    float ylo = INFINITY;
+    float yhi = -INFINITY;
+    for (int kx = 0; kx < sub_w_; ++kx) {
+      col_lo_[static_cast<size_t>(kx)] = std::min(col_lo_[static_cast<size_t>(kx)], rx[kx]);
+      col_hi_[static_cast<size_t>(kx)] = std::max(col_hi_[static_cast<size_t>(kx)], rx[kx]);
+      ylo = std::min(ylo, ry[kx]);
+      yhi = std::max(yhi, ry[kx]);
+    }
+    row_lo_[static_cast<size_t>(ky)] = ylo;
+    row_hi_[static_cast<size_t>(ky)] = yhi;
+  }
+  for (size_t q = 1; q < col_hi_.size(); ++q) col_hi_[q] = std::max(col_hi_[q], col_hi_[q - 1]);
+  for (size_t q = col_lo_.size(); q-- > 1;) col_lo_[q - 1] = std::min(col_lo_[q - 1], col_lo_[q]);
+  for (size_t q = 1; q < row_hi_.size(); ++q) row_hi_[q] = std::max(row_hi_[q], row_hi_[q - 1]);
+  for (size_t q = row_lo_.size(); q-- > 1;) row_lo_[q - 1] = std::min(row_lo_[q - 1], row_lo_[q]);
   stats_ = {};
   peak_bytes_ = 0;
 }
 
-[[gnu::always_inline]] inline void BucketHider::store(uint32_t sample, float z, uint32_t sequence,
-                                                      uint32_t micropolygon, const float* c,
-                                                      const float* o, bool matte,
+template <bool Aovs>
+[[gnu::always_inline]] inline void BucketHider::store(uint32_t sample, size_t out, float z,
+                                                      uint32_t sequence, uint32_t micropolygon,
+                                                      const float* c, const float* o, bool matte,
                                                       const float* aov) {
-  Opaque& op = opaque_[sample];
-  // Behind (or level with) the nearest opaque fragment: hidden. The earlier fragment wins a tie.
-  if (op.set && !(z < op.z)) return;
+  // The caller has checked that z lies in front of the nearest opaque fragment.
   if (o[0] >= 1 && o[1] >= 1 && o[2] >= 1) {
-    op = Opaque{z, sequence, {c[0], c[1], c[2]}, matte, true};
-    std::copy(aov, aov + aov_floats_,
-              opaque_aovs_.begin() + static_cast<std::ptrdiff_t>(sample) * aov_floats_);
+    depth_[sample] = z;
+    // What resolve() would make of it alone (a matte cuts a hole: nothing but depth).
+    float* r = resolved_.data() + out;
+    const float a = matte ? 0.0f : 1.0f;
+    const f4 head = matte ? f4{0, 0, 0, 0} : f4{c[0], c[1], c[2], 1};
+    const f4 tail = {a, a, z, 0};
+    static_assert(sample_layout::color == 0 && sample_layout::opacity == 3 &&
+                  sample_layout::depth == 6 && sample_layout::aovs == 8);
+    std::memcpy(r, &head, sizeof head);
+    std::memcpy(r + 4, &tail, sizeof tail);
+    if constexpr (Aovs) {
+      for (int q = 0; q < aov_floats_; ++q) r[sample_layout::aovs + q] = matte ? 0.0f : aov[q];
+    }
     return;
   }
   Fragment f{sample,
@@ -170,42 +350,96 @@ void BucketHider::reset(PixelRect region) {
 }
 
 void BucketHider::add(const ShadedGrid& grid, uint32_t sequence) {
-  // Which of the grid's AOVs feeds each render AOV (-1: none, the fragment carries 0).
-  std::vector<const GridAov*> sources;
-  for (const AovChannel& a : settings_.aovs) {
-    const GridAov* found = nullptr;
-    for (const GridAov& g : grid.aovs) {
-      if (g.name == a.name && g.size == a.size) found = &g;
-    }
-    sources.push_back(found);
-  }
-  const bool any_aov = aov_floats_ > 0;
-  std::vector<float> aov_value(static_cast<size_t>(aov_floats_), 0.0f);
+  if (region_.empty()) return;
   const bool smooth = grid.interpolation == ShadingInterpolation::smooth;
+  if (aov_floats_ > 0) {
+    smooth ? add_grid<true, true>(grid, sequence) : add_grid<false, true>(grid, sequence);
+  } else {
+    smooth ? add_grid<true, false>(grid, sequence) : add_grid<false, false>(grid, sequence);
+  }
+}
+
+template <bool Smooth, bool Aovs>
+void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
+  // Which of the grid's AOVs feeds each render AOV (null: none, the fragment carries 0).
+  if constexpr (Aovs) {
+    aov_sources_.clear();
+    for (const AovChannel& a : settings_.aovs) {
+      const GridAov* found = nullptr;
+      for (const GridAov& g : grid.aovs) {
+        if (g.name == a.name && g.size == a.size) found = &g;
+      }
+      aov_sources_.push_back(found);
+    }
+  }
+  aov_value_.assign(static_cast<size_t>(aov_floats_), 0.0f);
   const bool perspective = settings_.perspective;
+  const float near_clip = settings_.near_clip;
+  const float far_clip = far_clip_;
   const int nu = grid.usize;
+  const float* gp = grid.p.data();
+
+  // Once per vertex rather than once per micropolygon corner: the depth to interpolate (1/z,
+  // not z, is affine in raster space under perspective) and the side codes.
+  const size_t nverts = grid.vertex_count();
+  vertex_z_.resize(nverts);
+  vertex_code_.resize(nverts);
+  const float x0f = static_cast<float>(region_.x0);
+  const float x1f = static_cast<float>(region_.x1);
+  const float y0f = static_cast<float>(region_.y0);
+  const float y1f = static_cast<float>(region_.y1);
+  for (size_t v = 0; v < nverts; ++v) {
+    const float x = gp[3 * v];
+    const float y = gp[3 * v + 1];
+    const float z = gp[3 * v + 2];
+    vertex_z_[v] = perspective ? 1 / z : z;
+    const bool finite = std::isfinite(x) && std::isfinite(y) && std::isfinite(z);
+    vertex_code_[v] = static_cast<uint8_t>((x < x0f ? left_of : 0) | (x >= x1f ? right_of : 0) |
+                                           (y < y0f ? above : 0) | (y >= y1f ? below : 0) |
+                                           (finite ? 0 : not_finite));
+  }
+  const float* vz = vertex_z_.data();
+  const uint8_t* code = vertex_code_.data();
+  // Bounds are clamped to just around the region first: raster coordinates can be huge near
+  // the eye.
+  const float rx0 = x0f - 1;
+  const float rx1 = x1f + 1;
+  const float ry0 = y0f - 1;
+  const float ry1 = y1f + 1;
+  const float fxs = static_cast<float>(pattern_.xsamples());
+  const float fys = static_cast<float>(pattern_.ysamples());
+  const float* sample_x = sample_x_.data();
+  const float* sample_y = sample_y_.data();
+  float* depth = depth_.data();
+  const size_t* row_out = row_out_.data();
+  const size_t* col_out = col_out_.data();
+  const size_t sub_w = static_cast<size_t>(sub_w_);
+  const float* col_lo = col_lo_.data();
+  const float* col_hi = col_hi_.data();
+  const float* row_lo = row_lo_.data();
+  const float* row_hi = row_hi_.data();
+  uint64_t hits = 0;
 
   for (int j = 0; j + 1 < grid.vsize; ++j) {
     for (int i = 0; i + 1 < nu; ++i) {
       const int vid[4] = {j * nu + i, j * nu + i + 1, (j + 1) * nu + i + 1, (j + 1) * nu + i};
+      const uint8_t c0 = code[vid[0]], c1 = code[vid[1]], c2 = code[vid[2]], c3 = code[vid[3]];
+      if (c0 & c1 & c2 & c3 & sides) continue;
+      if ((c0 | c1 | c2 | c3) & not_finite) {
+        ++stats_.culled;
+        continue;
+      }
       Vec2 p[4];
       float z[4];
       float minx = FLT_MAX, miny = FLT_MAX, maxx = -FLT_MAX, maxy = -FLT_MAX;
-      bool finite = true;
       for (int k = 0; k < 4; ++k) {
-        const float* v = &grid.p[static_cast<size_t>(vid[k]) * 3];
+        const float* v = gp + static_cast<size_t>(vid[k]) * 3;
         p[k] = {v[0], v[1]};
-        // Under perspective 1/z, not z, is affine in raster space.
-        z[k] = perspective ? 1 / v[2] : v[2];
-        finite = finite && std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
+        z[k] = vz[vid[k]];
         minx = std::min(minx, v[0]);
         maxx = std::max(maxx, v[0]);
         miny = std::min(miny, v[1]);
         maxy = std::max(maxy, v[1]);
-      }
-      if (!finite) {
-        ++stats_.culled;
-        continue;
       }
       if (grid.cull != FaceCull::none) {
         float area = 0;
@@ -220,22 +454,34 @@ void BucketHider::add(const ShadedGrid& grid, uint32_t sequence) {
           continue;
         }
       }
-      // Pixels whose samples the bound can reach (samples lie strictly inside their pixel).
-      // Clamped to just around the region first: raster coordinates can be huge near the eye.
-      const float rx0 = static_cast<float>(region_.x0 - 1);
-      const float rx1 = static_cast<float>(region_.x1 + 1);
-      const float ry0 = static_cast<float>(region_.y0 - 1);
-      const float ry1 = static_cast<float>(region_.y1 + 1);
-      const int px0 = std::max(region_.x0, floor_int(std::clamp(minx, rx0, rx1)));
-      const int px1 = std::min(region_.x1 - 1, floor_int(std::clamp(maxx, rx0, rx1)));
-      const int py0 = std::max(region_.y0, floor_int(std::clamp(miny, ry0, ry1)));
-      const int py1 = std::min(region_.y1 - 1, floor_int(std::clamp(maxy, ry0, ry1)));
-      if (px0 > px1 || py0 > py1) continue;
+      // The sub-cell columns and rows holding samples inside the bound, once for the
+      // micropolygon: from the cell of each bound edge, moved while the monotone extents say
+      // a neighbour may (or this one cannot) hold such a sample.
+      int sx0 = std::clamp(floor_int((std::clamp(minx, rx0, rx1) - x0f) * fxs), 0, sub_w_ - 1);
+      while (sx0 > 0 && col_hi[sx0 - 1] >= minx) --sx0;
+      while (sx0 < sub_w_ && col_hi[sx0] < minx) ++sx0;
+      int sx1 = std::clamp(floor_int((std::clamp(maxx, rx0, rx1) - x0f) * fxs), 0, sub_w_ - 1);
+      while (sx1 + 1 < sub_w_ && col_lo[sx1 + 1] <= maxx) ++sx1;
+      while (sx1 >= 0 && col_lo[sx1] > maxx) --sx1;
+      int sy0 = std::clamp(floor_int((std::clamp(miny, ry0, ry1) - y0f) * fys), 0, sub_h_ - 1);
+      while (sy0 > 0 && row_hi[sy0 - 1] >= miny) --sy0;
+      while (sy0 < sub_h_ && row_hi[sy0] < miny) ++sy0;
+      int sy1 = std::clamp(floor_int((std::clamp(maxy, ry0, ry1) - y0f) * fys), 0, sub_h_ - 1);
+      while (sy1 + 1 < sub_h_ && row_lo[sy1 + 1] <= maxy) ++sy1;
+      while (sy1 >= 0 && row_lo[sy1] > maxy) --sy1;
+      if (sx0 > sx1 || sy0 > sy1) continue;
       // Bow-tie and non-planar quads: two triangles along the (i,j)–(i+1,j+1) diagonal; a
       // sample counts once even where the triangles overlap.
-      const Triangle t1 = make_triangle(p, z, 0, 1, 2);
-      const Triangle t2 = make_triangle(p, z, 0, 2, 3);
-      if (!t1.valid && !t2.valid) {
+      const Line l01 = make_line(p[0], p[1]);
+      const Line l12 = make_line(p[1], p[2]);
+      const Line l23 = make_line(p[2], p[3]);
+      const Line l30 = make_line(p[3], p[0]);
+      const Line l02 = make_line(p[0], p[2]);
+      const float area1 = l01.swapped ? -l01.at(p[2].x, p[2].y) : l01.at(p[2].x, p[2].y);
+      const float area2 = l02.swapped ? -l02.at(p[3].x, p[3].y) : l02.at(p[3].x, p[3].y);
+      const bool valid1 = area1 != 0 && std::isfinite(area1);
+      const bool valid2 = area2 != 0 && std::isfinite(area2);
+      if (!valid1 && !valid2) {
         ++stats_.culled;
         continue;
       }
@@ -244,18 +490,19 @@ void BucketHider::add(const ShadedGrid& grid, uint32_t sequence) {
 
       float cc[3] = {0, 0, 0};
       float oc[3] = {0, 0, 0};
-      if (!smooth) {
+      if constexpr (!Smooth) {
         for (int c = 0; c < 3; ++c) {
           cc[c] = grid.ci[static_cast<size_t>(vid[0]) * 3 + static_cast<size_t>(c)];
           oc[c] = clamp01(grid.oi[static_cast<size_t>(vid[0]) * 3 + static_cast<size_t>(c)]);
         }
-        if (any_aov) {
+        if constexpr (Aovs) {
           size_t at = 0;
-          for (size_t a = 0; a < sources.size(); ++a) {
+          for (size_t a = 0; a < aov_sources_.size(); ++a) {
             const int n = settings_.aovs[a].size;
             for (int c = 0; c < n; ++c) {
-              aov_value[at + static_cast<size_t>(c)] =
-                  sources[a] ? sources[a]->values[static_cast<size_t>(vid[0] * n + c)] : 0.0f;
+              aov_value_[at + static_cast<size_t>(c)] =
+                  aov_sources_[a] ? aov_sources_[a]->values[static_cast<size_t>(vid[0] * n + c)]
+                                  : 0.0f;
             }
             at += static_cast<size_t>(n);
           }
@@ -264,74 +511,170 @@ void BucketHider::add(const ShadedGrid& grid, uint32_t sequence) {
         if (oc[0] == 0 && oc[1] == 0 && oc[2] == 0 && !grid.matte) continue;
       }
 
-      for (int py = py0; py <= py1; ++py) {
-        int j0, j1;
-        cell_range(miny - static_cast<float>(py), maxy - static_cast<float>(py),
-                   pattern_.ysamples(), j0, j1);
-        for (int px = px0; px <= px1; ++px) {
-          int i0, i1;
-          cell_range(minx - static_cast<float>(px), maxx - static_cast<float>(px),
-                     pattern_.xsamples(), i0, i1);
-          const float* off = pattern_.offsets(pattern_at(px, py));
-          const size_t base = sample_index(px, py, 0);
-          for (int sj = j0; sj <= j1; ++sj) {
-            for (int si = i0; si <= i1; ++si) {
-              const int s = sj * pattern_.xsamples() + si;
-              const float sx = static_cast<float>(px) + off[2 * s];
-              const float sy = static_cast<float>(py) + off[2 * s + 1];
-              if (sx < minx || sx > maxx || sy < miny || sy > maxy) continue;
-              float sz, w0, w1;
-              const Triangle* tri = &t1;
-              if (!hit(t1, sx, sy, sz, w0, w1)) {
-                if (!hit(t2, sx, sy, sz, w0, w1)) continue;
-                tri = &t2;
-              }
-              if (perspective) sz = 1 / sz;
-              if (!(sz >= settings_.near_clip && sz <= settings_.far_clip)) continue;
-              ++stats_.sample_hits;
-              const size_t sample = base + static_cast<size_t>(s);
-              // Behind the nearest opaque fragment: hidden, whatever its colour.
-              if (opaque_[sample].set && !(sz < opaque_[sample].z)) continue;
-              if (smooth) {
-                // (u, v) inside the micropolygon from the triangle's corners, then bilinear.
-                const float w2 = 1 - w0 - w1;
-                const float u = w0 * tri->uv[0].x + w1 * tri->uv[1].x + w2 * tri->uv[2].x;
-                const float v = w0 * tri->uv[0].y + w1 * tri->uv[1].y + w2 * tri->uv[2].y;
-                const float w[4] = {(1 - u) * (1 - v), u * (1 - v), u * v, (1 - u) * v};
-                for (int c = 0; c < 3; ++c) {
-                  cc[c] = 0;
-                  oc[c] = 0;
+      // A visible sample: (w0, w1) are the barycentric weights of the first two corners of
+      // triangle t1 (`first`) or t2.
+      auto shade_sample = [&](size_t sample, size_t out, float sz, float w0, float w1, bool first) {
+        if constexpr (Smooth) {
+          // (u, v) inside the micropolygon from the triangle's corners — t1 has (0, 0),
+          // (1, 0), (1, 1), t2 (0, 0), (1, 1), (0, 1) — then bilinear.
+          const float w2 = 1 - w0 - w1;
+          const float u = first ? w1 + w2 : w1;
+          const float v = first ? w2 : w1 + w2;
+          const float w[4] = {(1 - u) * (1 - v), u * (1 - v), u * v, (1 - u) * v};
+          for (int c = 0; c < 3; ++c) {
+            cc[c] = 0;
+            oc[c] = 0;
+            for (int k = 0; k < 4; ++k) {
+              const size_t at = static_cast<size_t>(vid[k]) * 3 + static_cast<size_t>(c);
+              cc[c] += w[k] * grid.ci[at];
+              oc[c] += w[k] * grid.oi[at];
+            }
+            oc[c] = clamp01(oc[c]);
+          }
+          if constexpr (Aovs) {
+            size_t at = 0;
+            for (size_t a = 0; a < aov_sources_.size(); ++a) {
+              const int n = settings_.aovs[a].size;
+              for (int c = 0; c < n; ++c) {
+                float value = 0;
+                if (aov_sources_[a]) {
                   for (int k = 0; k < 4; ++k) {
-                    const size_t at = static_cast<size_t>(vid[k]) * 3 + static_cast<size_t>(c);
-                    cc[c] += w[k] * grid.ci[at];
-                    oc[c] += w[k] * grid.oi[at];
+                    value += w[k] * aov_sources_[a]->values[static_cast<size_t>(vid[k] * n + c)];
                   }
-                  oc[c] = clamp01(oc[c]);
                 }
-                size_t at = 0;
-                for (size_t a = 0; a < sources.size(); ++a) {
-                  const int n = settings_.aovs[a].size;
-                  for (int c = 0; c < n; ++c) {
-                    float value = 0;
-                    if (sources[a]) {
-                      for (int k = 0; k < 4; ++k) {
-                        value += w[k] * sources[a]->values[static_cast<size_t>(vid[k] * n + c)];
-                      }
-                    }
-                    aov_value[at + static_cast<size_t>(c)] = value;
-                  }
-                  at += static_cast<size_t>(n);
-                }
-                if (oc[0] == 0 && oc[1] == 0 && oc[2] == 0 && !grid.matte) continue;
+                aov_value_[at + static_cast<size_t>(c)] = value;
               }
-              store(static_cast<uint32_t>(sample), sz, sequence, mp, cc, oc, grid.matte,
-                    aov_value.data());
+              at += static_cast<size_t>(n);
             }
           }
+          if (oc[0] == 0 && oc[1] == 0 && oc[2] == 0 && !grid.matte) return;
+        } else {
+          (void)w0;
+          (void)w1;
+          (void)first;
+        }
+        store<Aovs>(static_cast<uint32_t>(sample), out, sz, sequence, mp, cc, oc, grid.matte,
+                    aov_value_.data());
+      };
+
+      if (valid1 && valid2 && (area1 > 0) == (area2 > 0)) {
+        // Both triangles valid and of one orientation: they lie on opposite sides of the
+        // diagonal, where their edges are exact negatives with complementary tie ownership,
+        // so its sign alone says which triangle can hold a sample. Four candidates at a time.
+        const float orient = area1 > 0 ? 1.0f : -1.0f;
+        const Edge4 diag(directed(l02, true, p[2], p[0], orient));  // t1's edge 1
+        const Edge4 e01(directed(l01, false, p[0], p[1], orient));  // t1's edge 2
+        const Edge4 e12(directed(l12, false, p[1], p[2], orient));  // t1's edge 0
+        const Edge4 e23(directed(l23, false, p[2], p[3], orient));  // t2's edge 0
+        const Edge4 e30(directed(l30, false, p[3], p[0], orient));  // t2's edge 1
+        const f4 inv1 = splat(1 / std::fabs(area1));
+        const f4 inv2 = splat(1 / std::fabs(area2));
+        const f4 za = splat(z[0]);
+        const f4 zb1 = splat(z[1]);
+        const f4 zc1 = splat(z[2]);
+        const f4 zb2 = splat(z[2]);
+        const f4 zc2 = splat(z[3]);
+        const f4 one = splat(1);
+        const f4 fminx = splat(minx);
+        const f4 fmaxx = splat(maxx);
+        const f4 fminy = splat(miny);
+        const f4 fmaxy = splat(maxy);
+        // Opaque and constant: every visible sample gets the same record but for its depth.
+        const bool opaque = !Smooth && !Aovs && oc[0] >= 1 && oc[1] >= 1 && oc[2] >= 1;
+        const float alpha = grid.matte ? 0.0f : 1.0f;
+        const f4 head = grid.matte ? f4{0, 0, 0, 0} : f4{cc[0], cc[1], cc[2], 1};
+        const f4 tail = {alpha, alpha, 0, 0};
+        for (int ky = sy0; ky <= sy1; ++ky) {
+          const size_t row = static_cast<size_t>(ky) * sub_w;
+          for (int kx = sx0; kx <= sx1; kx += 4) {
+            const size_t k = row + static_cast<size_t>(kx);
+            const f4 x = load4(sample_x + k);
+            const f4 y = load4(sample_y + k);
+            i4 m = lanes_below[std::min(sx1 - kx + 1, 4)] & (x >= fminx) & (x <= fmaxx) &
+                   (y >= fminy) & (y <= fmaxy);
+            if (mask_bits(m) == 0) continue;
+            const f4 d = diag.at(x, y);
+            const i4 side = diag.inside(d);  // t1's side
+            const f4 v01 = e01.at(x, y);
+            const f4 v12 = e12.at(x, y);
+            const f4 v23 = e23.at(x, y);
+            const f4 v30 = e30.at(x, y);
+            m &= (side & e01.inside(v01) & e12.inside(v12)) |
+                 (~side & e23.inside(v23) & e30.inside(v30));
+            if (mask_bits(m) == 0) continue;
+            const f4 w0 = side ? v12 * inv1 : v23 * inv2;
+            const f4 w1 = side ? d * inv1 : v30 * inv2;
+            f4 sz = w0 * za + w1 * (side ? zb1 : zb2) + (one - w0 - w1) * (side ? zc1 : zc2);
+            if (perspective) sz = one / sz;
+            m &= (sz >= near_clip) & (sz <= far_clip);
+            hits += popcount4(mask_bits(m));
+            // Behind (or level with) the nearest opaque fragment: hidden, whatever its
+            // colour. The earlier fragment wins a tie.
+            const f4 dv = load4(depth + k);
+            m &= sz < dv;
+            unsigned bits = mask_bits(m);
+            if (bits == 0) continue;
+            float zl[4];
+            std::memcpy(zl, &sz, sizeof zl);
+            const size_t* co = col_out + kx;
+            float* out_row = resolved_.data() + row_out[ky];
+            if (opaque) {
+              store4(depth + k, m ? sz : dv);
+              do {
+                const int l = std::countr_zero(bits);
+                bits &= bits - 1;
+                float* r = out_row + co[l];
+                std::memcpy(r, &head, sizeof head);
+                std::memcpy(r + 4, &tail, sizeof tail);
+                r[sample_layout::depth] = zl[l];
+              } while (bits != 0);
+              continue;
+            }
+            float w0l[4];
+            float w1l[4];
+            std::memcpy(w0l, &w0, sizeof w0l);
+            std::memcpy(w1l, &w1, sizeof w1l);
+            const unsigned first = mask_bits(side);
+            do {
+              const int l = std::countr_zero(bits);
+              bits &= bits - 1;
+              shade_sample(k + static_cast<size_t>(l), row_out[ky] + co[l], zl[l], w0l[l], w1l[l],
+                           ((first >> l) & 1) != 0);
+            } while (bits != 0);
+          }
+        }
+        continue;
+      }
+
+      const Line* const lines1[3] = {&l12, &l02, &l01};
+      const Line* const lines2[3] = {&l23, &l30, &l02};
+      static constexpr bool rev1[3] = {false, true, false};
+      static constexpr bool rev2[3] = {false, false, false};
+      const Triangle t1 = make_triangle(p[0], p[1], p[2], area1, lines1, rev1, z[0], z[1], z[2]);
+      const Triangle t2 = make_triangle(p[0], p[2], p[3], area2, lines2, rev2, z[0], z[2], z[3]);
+      for (int ky = sy0; ky <= sy1; ++ky) {
+        const size_t row = static_cast<size_t>(ky) * sub_w;
+        for (int kx = sx0; kx <= sx1; ++kx) {
+          const size_t sample = row + static_cast<size_t>(kx);
+          const float sx = sample_x[sample];
+          const float sy = sample_y[sample];
+          if (sx < minx || sx > maxx || sy < miny || sy > maxy) continue;
+          float sz, w0, w1;
+          bool first = true;  // the sample lies in t1 (else t2)
+          if (!hit(t1, sx, sy, sz, w0, w1)) {
+            if (!hit(t2, sx, sy, sz, w0, w1)) continue;
+            first = false;
+          }
+          if (perspective) sz = 1 / sz;
+          if (!(sz >= near_clip && sz <= far_clip)) continue;
+          ++hits;
+          if (!(sz < depth[sample])) continue;
+          shade_sample(sample, row_out[ky] + col_out[kx], sz, w0, w1, first);
         }
       }
     }
   }
+  stats_.sample_hits += hits;
 }
 
 void BucketHider::resolve() {
@@ -342,39 +685,37 @@ void BucketHider::resolve() {
     if (a.sequence != b.sequence) return a.sequence < b.sequence;
     return a.micropolygon < b.micropolygon;
   });
-  const size_t n = opaque_.size();
-  peak_bytes_ = opaque_.capacity() * sizeof(Opaque) + opaque_aovs_.capacity() * sizeof(float) +
-                fragments_.capacity() * sizeof(Fragment) +
-                fragment_aovs_.capacity() * sizeof(float) +
-                n * static_cast<size_t>(stride_) * sizeof(float);
-  // Every value is written below.
-  resolved_.resize(n * static_cast<size_t>(stride_));
-  const std::array<float, 3>& zt = settings_.zthreshold;
-  size_t next = 0;
-  std::vector<int> nearest_set(settings_.aovs.size());
-  for (size_t s = 0; s < n; ++s) {
-    float* out = resolved_.data() + s * static_cast<size_t>(stride_);
+  peak_bytes_ = (depth_.capacity() + sample_x_.capacity() + sample_y_.capacity() +
+                 fragment_aovs_.capacity() + resolved_.capacity()) *
+                    sizeof(float) +
+                (row_out_.capacity() + col_out_.capacity()) * sizeof(size_t) +
+                fragments_.capacity() * sizeof(Fragment) + pixel_pattern_.capacity() * sizeof(int);
+  // Opacity clamps to 1, so a threshold above 1 acts as 1: an opaque fragment reaches it.
+  const float zt[3] = {std::min(settings_.zthreshold[0], 1.0f),
+                       std::min(settings_.zthreshold[1], 1.0f),
+                       std::min(settings_.zthreshold[2], 1.0f)};
+  nearest_set_.resize(settings_.aovs.size());
+  aov_value_.resize(static_cast<size_t>(aov_floats_));
+  // Samples with only an opaque fragment (or none) are final already; the others are
+  // composited here.
+  for (size_t next = 0; next < fragments_.size();) {
+    const uint32_t k = fragments_[next].sample;
+    float* out = resolved_.data() + row_out_[k / static_cast<uint32_t>(sub_w_)] +
+                 col_out_[k % static_cast<uint32_t>(sub_w_)];
+    const float oz = depth_[k];
+    const bool op_set = oz < INFINITY;
+    const float op_c[3] = {out[sample_layout::color], out[sample_layout::color + 1],
+                           out[sample_layout::color + 2]};
+    const bool op_matte = out[sample_layout::opacity] == 0;
+    std::copy(out + sample_layout::aovs, out + stride_, aov_value_.begin());
+    std::fill(out, out + stride_, 0.0f);
     float* c = out + sample_layout::color;
     float* o = out + sample_layout::opacity;
     float* aov = out + sample_layout::aovs;
     float depth = FLT_MAX;
     float t[3] = {1, 1, 1};  // transmission of what lies in front
     float t_aov = 1;
-    std::fill(nearest_set.begin(), nearest_set.end(), 0);
-    const Opaque& op = opaque_[s];
-    const bool has_fragments = next < fragments_.size() && fragments_[next].sample == s;
-    out[sample_layout::depth + 1] = 0;
-    if (!has_fragments && aov_floats_ == 0) {
-      // The common cases: nothing, or one opaque surface.
-      const bool visible = op.set && !op.matte;
-      for (int k = 0; k < 3; ++k) {
-        c[k] = visible ? op.c[k] : 0.0f;
-        o[k] = visible ? 1.0f : 0.0f;
-      }
-      out[sample_layout::depth] = op.set ? op.z : FLT_MAX;
-      continue;
-    }
-    std::fill(out, out + stride_, 0.0f);
+    std::fill(nearest_set_.begin(), nearest_set_.end(), 0);
 
     // Blends one fragment behind what has been composited so far.
     auto composite = [&](const float* fc, const float* fo, bool matte, float z, const float* faov) {
@@ -383,37 +724,36 @@ void BucketHider::resolve() {
       size_t at = 0;
       for (size_t a = 0; a < settings_.aovs.size(); ++a) {
         const AovChannel& ch = settings_.aovs[a];
-        for (int k = 0; k < ch.size; ++k) {
-          const size_t i = at + static_cast<size_t>(k);
+        for (int q = 0; q < ch.size; ++q) {
+          const size_t i = at + static_cast<size_t>(q);
           if (ch.composite) {
             if (!matte) aov[i] += t_aov * mean_o * faov[i];
-          } else if (!matte && !nearest_set[a]) {
+          } else if (!matte && !nearest_set_[a]) {
             aov[i] = faov[i];
           }
         }
-        if (!matte) nearest_set[a] = 1;
+        if (!matte) nearest_set_[a] = 1;
         at += static_cast<size_t>(ch.size);
       }
       t_aov *= 1 - mean_o;
-      for (int k = 0; k < 3; ++k) {
+      for (int q = 0; q < 3; ++q) {
         // A matte cuts a hole: it adds nothing and attenuates everything behind it.
         if (!matte) {
-          c[k] += t[k] * fc[k];
-          o[k] += t[k] * fo[k];
+          c[q] += t[q] * fc[q];
+          o[q] += t[q] * fo[q];
         }
-        t[k] *= 1 - fo[k];
+        t[q] *= 1 - fo[q];
       }
     };
 
-    for (; next < fragments_.size() && fragments_[next].sample == s; ++next) {
+    for (; next < fragments_.size() && fragments_[next].sample == k; ++next) {
       const Fragment& f = fragments_[next];
-      if (op.set && !(f.z < op.z)) continue;
+      if (op_set && !(f.z < oz)) continue;
       composite(f.c, f.o, f.matte, f.z, fragment_aovs_.data() + f.aov_offset);
     }
-    if (op.set) {
+    if (op_set) {
       static constexpr float one[3] = {1, 1, 1};
-      composite(op.c, one, op.matte, op.z,
-                opaque_aovs_.data() + s * static_cast<size_t>(aov_floats_));
+      composite(op_c, one, op_matte, oz, aov_value_.data());
     }
     out[sample_layout::depth] = depth;
   }

@@ -30,9 +30,10 @@ struct HiderSettings {
   bool jitter = true;  // Hider "hidden" "jitter"
   uint64_t seed = 0;   // frame seed for the jitter patterns
   // Option "limits" "zthreshold": a fragment defines depth only when its opacity reaches this
-  // in every channel.
+  // in every channel (values above 1 act as 1: an opaque fragment always does).
   std::array<float, 3> zthreshold{1, 1, 1};
-  // Clipping: samples whose interpolated z lies outside [near, far] are discarded.
+  // Clipping: samples whose interpolated z lies outside [near, far] (or is infinite, whatever
+  // far is) are discarded.
   float near_clip = 1e-10f;
   float far_clip = 1e38f;
   // Projection "perspective": depth is interpolated as 1/z across a micropolygon (exact for
@@ -43,8 +44,9 @@ struct HiderSettings {
 
 // Counters a bucket adds to the render statistics.
 struct HiderStats {
-  uint64_t micropolygons = 0;  // busted and not culled
-  uint64_t culled = 0;         // dropped by FaceCull, non-finite or zero-area
+  uint64_t micropolygons = 0;  // busted, not culled, with a sample of the region in their bound
+  uint64_t culled = 0;         // dropped by FaceCull, non-finite or zero-area (among those whose
+                               // bound reaches the bucket's region)
   uint64_t sample_hits = 0;    // samples found inside a micropolygon
 };
 
@@ -91,15 +93,8 @@ class BucketHider {
   size_t peak_bytes() const { return peak_bytes_; }
 
  private:
-  struct Opaque {
-    float z;
-    uint32_t sequence;
-    float c[3];
-    bool matte;
-    bool set;
-  };
   struct Fragment {
-    uint32_t sample;
+    uint32_t sample;  // internal index (sub-cell raster order, see sample_x_)
     float z;
     uint32_t sequence;
     uint32_t micropolygon;
@@ -115,8 +110,13 @@ class BucketHider {
                static_cast<size_t>(per_pixel_) +
            static_cast<size_t>(s);
   }
-  void store(uint32_t sample, float z, uint32_t sequence, uint32_t micropolygon, const float* c,
-             const float* o, bool matte, const float* aov);
+  template <bool Smooth, bool Aovs>
+  void add_grid(const ShadedGrid& grid, uint32_t sequence);
+  // Records a visible fragment of internal sample `sample`, whose resolved values start at
+  // resolved_[out].
+  template <bool Aovs>
+  void store(uint32_t sample, size_t out, float z, uint32_t sequence, uint32_t micropolygon,
+             const float* c, const float* o, bool matte, const float* aov);
 
   const HiderSettings& settings_;
   const SamplePattern& pattern_;
@@ -124,12 +124,45 @@ class BucketHider {
   int per_pixel_;
   int aov_floats_;
   int stride_;
-  std::vector<Opaque> opaque_;
-  std::vector<float> opaque_aovs_;
+  float far_clip_;  // settings_.far_clip, at most FLT_MAX (depth_ uses +inf for "empty")
+  // While hiding, samples are numbered in sub-cell raster order: sample (si, sj) of pixel
+  // (x, y) is row (y − y0)·ysamples + sj, column (x − x0)·xsamples + si of a
+  // sub_w_ × sub_h_ array, so that the samples a micropolygon's bound reaches are a rectangle.
+  int sub_w_ = 0;
+  int sub_h_ = 0;
+  // Raster positions of the samples (padded by a vector's width for 4-wide loads).
+  std::vector<float> sample_x_;
+  std::vector<float> sample_y_;
+  // col_hi_[kx]: the largest x of the samples in columns 0 … kx; col_lo_[kx]: the smallest x in
+  // columns kx … end; row_hi_, row_lo_ likewise for y by rows. A sample at x ≥ minx lies in a
+  // column with col_hi_ ≥ minx, one at x ≤ maxx in a column with col_lo_ ≤ maxx.
+  std::vector<float> col_lo_;
+  std::vector<float> col_hi_;
+  std::vector<float> row_lo_;
+  std::vector<float> row_hi_;
+  // Every pattern's sample offsets, x and y apart (pattern-major, then sample).
+  std::vector<float> pattern_x_;
+  std::vector<float> pattern_y_;
+  // The depth of each sample's nearest opaque fragment (+inf: none).
+  std::vector<float> depth_;
+  // resolved_ doubles as the opaque storage: an opaque fragment writes its final resolved
+  // values there at once ({c, 1, 1, 1, z} or, for a matte, {0, 0, 0, 0, 0, 0, z}), so that
+  // resolve() only visits samples with partly transparent fragments. The resolved offset of
+  // internal sample (kx, ky) is row_out_[ky] + col_out_[kx] (in floats).
+  std::vector<size_t> row_out_;
+  std::vector<size_t> col_out_;
+  bool opaque_sets_depth_ = true;  // an opaque fragment reaches zthreshold
   std::vector<Fragment> fragments_;
   std::vector<float> fragment_aovs_;
   std::vector<float> resolved_;
   std::vector<int> pixel_pattern_;
+  // Per-add() scratch, kept to avoid allocations: per-vertex depth (1/z under perspective) and
+  // side codes against the region, the AOV sources and one fragment's AOV values.
+  std::vector<float> vertex_z_;
+  std::vector<uint8_t> vertex_code_;
+  std::vector<const GridAov*> aov_sources_;
+  std::vector<float> aov_value_;
+  std::vector<int> nearest_set_;
   HiderStats stats_;
   size_t peak_bytes_ = 0;
 };
