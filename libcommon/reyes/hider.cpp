@@ -557,7 +557,7 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
                     aov_value_.data());
       };
 
-      if (valid1 && valid2 && (area1 > 0) == (area2 > 0)) {
+      if (settings_.fast_paths && valid1 && valid2 && (area1 > 0) == (area2 > 0)) {
         // Both triangles valid and of one orientation: they lie on opposite sides of the
         // diagonal, where their edges are exact negatives with complementary tie ownership,
         // so its sign alone says which triangle can hold a sample. Four candidates at a time.

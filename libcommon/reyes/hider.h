@@ -40,6 +40,10 @@ struct HiderSettings {
   // planar ones); orthographic interpolates z itself. Colours interpolate affinely either way.
   bool perspective = false;
   std::vector<AovChannel> aovs;
+  // false sends every micropolygon through the general two-triangle test and every visible
+  // sample through the general store: the reference the fast paths (4-wide test of convex
+  // quads, direct records for opaque constant ones) must match bit for bit. For tests.
+  bool fast_paths = true;
 };
 
 // Counters a bucket adds to the render statistics.
