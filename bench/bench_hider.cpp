@@ -3,6 +3,9 @@
 // area (the ShadingRate), as a screen-filling opaque surface would after dicing and shading.
 //
 //   hider/<xres>/<samples>/<threads>   BucketRenderer::add_grid for every grid + render()
+//   output/finish|quantize|write/<xres> the output stage of an xres × (2/3 xres) frame: finish()
+//                                       (exposure, alpha), display_image() (quantize and
+//                                       dither to 8 bits, "rgba"), image::write of that TIFF
 //
 // Counters: micropolygons/s (micropolygons busted and sampled per second of wall time) and
 // samples/s (sub-pixel samples resolved and filtered). Grids are generated outside the timed
@@ -12,9 +15,15 @@
 #include <cmath>
 #include <vector>
 
+#include <cstdio>
+#include <string>
+
 #include "base/diagnostics.h"
+#include "image/image.h"
+#include "reyes/display.h"
 #include "reyes/framebuffer.h"
 #include "reyes/grid.h"
+#include "reyes/output.h"
 
 namespace {
 
@@ -87,6 +96,61 @@ BENCHMARK(bm_hider)
     ->Args({640, 6, 2})
     ->Args({1800, 6, 1})
     ->Args({1800, 6, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// A filtered frame with smooth colour ramps, opacity 1 over most of it and an empty corner.
+reyes::Framebuffer ramp_frame(int xres) {
+  const int yres = xres * 2 / 3;
+  reyes::Framebuffer fb;
+  fb.window = reyes::PixelRect{0, 0, xres, yres};
+  fb.channels = reyes::sample_layout::aovs;
+  fb.data.assign(static_cast<size_t>(xres) * static_cast<size_t>(yres) * 8, 0.0f);
+  for (int y = 0; y < yres; ++y) {
+    for (int x = 0; x < xres; ++x) {
+      float* p = fb.pixel(x, y);
+      const float a = x + y < xres / 8 ? 0.0f : 1.0f;
+      p[0] = a * static_cast<float>(x) / static_cast<float>(xres);
+      p[1] = a * static_cast<float>(y) / static_cast<float>(yres);
+      p[2] = a * 0.5f;
+      p[3] = p[4] = p[5] = a;
+      p[6] = 10;
+    }
+  }
+  return fb;
+}
+
+void bm_output(benchmark::State& state) {
+  const int stage = static_cast<int>(state.range(0));  // 0 finish, 1 quantize, 2 write
+  const reyes::Framebuffer fb = ramp_frame(static_cast<int>(state.range(1)));
+  const reyes::OutputSettings settings;
+  const reyes::DisplaySpec spec = reyes::DisplaySpec::from_request("out.tif", "file", "rgba");
+  const reyes::FinishedImage img = reyes::finish(fb, settings);
+  std::string error;
+  const auto di = reyes::display_image(img, spec, settings, {}, &error);
+  const std::string path = "/tmp/bench_hider_output.tif";
+  for (auto _ : state) {
+    if (stage == 0) {
+      benchmark::DoNotOptimize(reyes::finish(fb, settings).data.data());
+    } else if (stage == 1) {
+      benchmark::DoNotOptimize(reyes::display_image(img, spec, settings, {}, &error));
+    } else {
+      image::write(path, di->pixels, di->options);
+    }
+  }
+  std::remove(path.c_str());
+  state.counters["pixels/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) *
+                             static_cast<double>(fb.window.width() * fb.window.height()),
+                         benchmark::Counter::kIsRate);
+}
+
+BENCHMARK(bm_output)
+    ->Name("output")
+    ->ArgNames({"stage", "xres"})
+    ->Args({0, 1800})
+    ->Args({1, 1800})
+    ->Args({2, 1800})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -6,34 +6,6 @@
 
 namespace reyes {
 
-float Quantizer::code(float v, float xi) const {
-  if (is_float()) return v;
-  const double x = static_cast<double>(zero) + static_cast<double>(v) * (one - zero) +
-                   static_cast<double>(dither) * xi;
-  double q = std::floor(x + 0.5);
-  if (!(q >= min)) q = min;  // NaN goes to min
-  if (q > max) q = max;
-  return static_cast<float>(q);
-}
-
-image::PixelType Quantizer::pixel_type() const {
-  if (is_float()) return image::PixelType::float32;
-  if (min >= 0 && max <= 255) return image::PixelType::uint8;
-  if (min >= 0 && max <= 65535) return image::PixelType::uint16;
-  return image::PixelType::float32;
-}
-
-float Quantizer::stored(float code) const {
-  switch (pixel_type()) {
-    case image::PixelType::uint8:
-      return code / 255.0f;
-    case image::PixelType::uint16:
-      return code / 65535.0f;
-    default:
-      return code;
-  }
-}
-
 Quantizer default_color_quantizer() {
   return Quantizer{0, 255, 0, 255, 0.5f};
 }
@@ -77,6 +49,28 @@ FinishedImage finish(const Framebuffer& fb, const OutputSettings& settings, cons
   out.channels = finished_layout::aovs + aov_floats;
   out.data.resize(static_cast<size_t>(out.window.width()) *
                   static_cast<size_t>(out.window.height()) * static_cast<size_t>(out.channels));
+  const bool pass = settings.gain == 1 && settings.gamma == 1;
+  if (!settings.imager && aov_floats == 0) {
+    // The common case, a plain loop over whole rows: colour (exposed), opacity, alpha, depth.
+    static_assert(sample_layout::color == 0 && sample_layout::opacity == 3 &&
+                  sample_layout::depth == 6 && finished_layout::alpha == 6 &&
+                  finished_layout::depth == 7);
+    const size_t width = static_cast<size_t>(out.window.width());
+    for (int y = out.window.y0; y < out.window.y1; ++y) {
+      const float* in = fb.pixel(out.window.x0, y);
+      float* o = out.data.data() + static_cast<size_t>(y - out.window.y0) * width * 8;
+      for (size_t x = 0; x < width; ++x, in += 8, o += 8) {
+        for (int c = 0; c < 3; ++c)
+          o[c] = pass ? in[c] : expose(in[c], settings.gain, settings.gamma);
+        o[3] = in[3];
+        o[4] = in[4];
+        o[5] = in[5];
+        o[6] = (in[3] + in[4] + in[5]) / 3;
+        o[7] = in[6];
+      }
+    }
+    return out;
+  }
   size_t at = 0;
   for (int y = out.window.y0; y < out.window.y1; ++y) {
     for (int x = out.window.x0; x < out.window.x1; ++x) {
@@ -87,7 +81,8 @@ FinishedImage finish(const Framebuffer& fb, const OutputSettings& settings, cons
       p.x = x;
       p.y = y;
       for (int c = 0; c < 3; ++c) {
-        p.ci[c] = expose(in[sample_layout::color + c], settings.gain, settings.gamma);
+        p.ci[c] = pass ? in[sample_layout::color + c]
+                       : expose(in[sample_layout::color + c], settings.gain, settings.gamma);
         p.oi[c] = in[sample_layout::opacity + c];
       }
       p.alpha = (p.oi[0] + p.oi[1] + p.oi[2]) / 3;

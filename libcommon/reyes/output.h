@@ -3,10 +3,15 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
+#include <memory>
+#include <new>
 #include <optional>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "image/image.h"
@@ -33,6 +38,44 @@ struct Quantizer {
   // code / 65535 for uint16, otherwise the value itself.
   float stored(float code) const;
 };
+
+// Inline: the displays call these once per channel of every pixel.
+inline float Quantizer::code(float v, float xi) const {
+  if (is_float()) return v;
+  const double x = static_cast<double>(zero) + static_cast<double>(v) * (one - zero) +
+                   static_cast<double>(dither) * xi;
+  const double y = x + 0.5;
+  double q;
+  if (y > -9e15 && y < 9e15) {
+    // floor() without the library call (no rounding instruction on baseline x86-64): the
+    // integer conversion truncates, exactly, towards zero.
+    q = static_cast<double>(static_cast<int64_t>(y));
+    if (q > y) q -= 1;
+  } else {
+    q = std::floor(y);  // huge or NaN (which fails both tests above)
+  }
+  if (!(q >= min)) q = min;  // NaN goes to min
+  if (q > max) q = max;
+  return static_cast<float>(q);
+}
+
+inline image::PixelType Quantizer::pixel_type() const {
+  if (is_float()) return image::PixelType::float32;
+  if (min >= 0 && max <= 255) return image::PixelType::uint8;
+  if (min >= 0 && max <= 65535) return image::PixelType::uint16;
+  return image::PixelType::float32;
+}
+
+inline float Quantizer::stored(float code) const {
+  switch (pixel_type()) {
+    case image::PixelType::uint8:
+      return code / 255.0f;
+    case image::PixelType::uint16:
+      return code / 65535.0f;
+    default:
+      return code;
+  }
+}
 
 // RenderMan's defaults: colour "rgba" 255 0 255 0.5; depth "z" 0 0 0 0 (float).
 Quantizer default_color_quantizer();
@@ -73,11 +116,32 @@ constexpr int depth = 7;
 constexpr int aovs = 8;
 }  // namespace finished_layout
 
+// An allocator whose value-less construct() leaves floats uninitialised: finish() writes every
+// value of a frame that is tens of megabytes, so zero-filling it first is a pass for nothing.
+template <class T>
+struct UninitializedAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UninitializedAllocator<U>;
+  };
+  UninitializedAllocator() = default;
+  template <class U>
+  UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
 // The pixels after exposure and imager, still float: what every display quantizes its way.
 struct FinishedImage {
   PixelRect window;
   int channels = 0;
-  std::vector<float> data;
+  std::vector<float, UninitializedAllocator<float>> data;  // every value set by finish()
   const float* pixel(int x, int y) const {
     return data.data() + (static_cast<size_t>(y - window.y0) * static_cast<size_t>(window.width()) +
                           static_cast<size_t>(x - window.x0)) *
