@@ -200,8 +200,9 @@ BucketHider::BucketHider(const HiderSettings& settings, const SamplePattern& pat
   // The offsets of every pattern with x and y apart, for reset()'s vectorisable copy.
   const size_t offsets =
       static_cast<size_t>(pattern_.pattern_count()) * static_cast<size_t>(per_pixel_);
-  pattern_x_.resize(offsets);
-  pattern_y_.resize(offsets);
+  // Padded by 4 for reset()'s 4-wide copies.
+  pattern_x_.assign(offsets + 4, 0.0f);
+  pattern_y_.assign(offsets + 4, 0.0f);
   for (size_t q = 0; q < offsets; ++q) {
     pattern_x_[q] = pattern_.offsets(0)[2 * q];
     pattern_y_[q] = pattern_.offsets(0)[2 * q + 1];
@@ -231,11 +232,11 @@ void BucketHider::reset(PixelRect region) {
       pixel_pattern_[at++] = pattern_.pattern_of(x, y);
     }
   }
-  sample_x_.resize(n + 4);
-  sample_y_.resize(n + 4);
+  sample_x_.resize(n + 8);
+  sample_y_.resize(n + 8);
   size_t k = 0;
   for (int py = 0; py < h; ++py) {
-    const float fy = static_cast<float>(region_.y0 + py);
+    const f4 fy = splat(static_cast<float>(region_.y0 + py));
     for (int sj = 0; sj < ys; ++sj) {
       for (int px = 0; px < w; ++px) {
         const size_t first = static_cast<size_t>(pixel_pattern_[static_cast<size_t>(py * w + px)]) *
@@ -243,19 +244,21 @@ void BucketHider::reset(PixelRect region) {
                              static_cast<size_t>(sj * xs);
         const float* ox = pattern_x_.data() + first;
         const float* oy = pattern_y_.data() + first;
-        const float fx = static_cast<float>(region_.x0 + px);
+        const f4 fx = splat(static_cast<float>(region_.x0 + px));
         float* dx = sample_x_.data() + k;
         float* dy = sample_y_.data() + k;
-        for (int si = 0; si < xs; ++si) {
-          dx[si] = fx + ox[si];
-          dy[si] = fy + oy[si];
+        // Four at a time; a copy running past this pixel's samples is overwritten by the next
+        // pixel's (or lands in the padding, set below).
+        for (int si = 0; si < xs; si += 4) {
+          store4(dx + si, fx + load4(ox + si));
+          store4(dy + si, fy + load4(oy + si));
         }
         k += static_cast<size_t>(xs);
       }
     }
   }
   // NaN padding fails every bound test.
-  for (size_t q = n; q < n + 4; ++q) sample_x_[q] = sample_y_[q] = std::nanf("");
+  for (size_t q = n; q < n + 8; ++q) sample_x_[q] = sample_y_[q] = std::nanf("");
   row_out_.resize(static_cast<size_t>(sub_h_));
   for (int ky = 0; ky < sub_h_; ++ky) {
     row_out_[static_cast<size_t>(ky)] =
@@ -274,9 +277,11 @@ void BucketHider::reset(PixelRect region) {
   resolved_.resize(n * stride);
   float* r = resolved_.data();
   if (stride == 8) {
+    const f4 head = {0, 0, 0, 0};
+    const f4 tail = {0, 0, FLT_MAX, 0};
     for (size_t q = 0; q < n; ++q) {
-      float* o = r + 8 * q;
-      for (int c = 0; c < 8; ++c) o[c] = c == sample_layout::depth ? FLT_MAX : 0.0f;
+      store4(r + 8 * q, head);
+      store4(r + 8 * q + 4, tail);
     }
   } else {
     for (size_t q = 0; q < n; ++q) {
@@ -287,26 +292,37 @@ void BucketHider::reset(PixelRect region) {
   }
   // Monotone extents of the sample columns and rows (see col_hi_), which turn a bound into
   // exactly the sub-cell columns and rows that can hold a sample inside it.
-  col_lo_.resize(static_cast<size_t>(sub_w_));
-  col_hi_.resize(static_cast<size_t>(sub_w_));
   row_lo_.resize(static_cast<size_t>(sub_h_));
   row_hi_.resize(static_cast<size_t>(sub_h_));
+  // Four columns at a time (the arrays are padded; the padding is NaN, which the
+  // comparisons below never pick, and the extents' own padding is never read).
+  col_lo_.resize(static_cast<size_t>(sub_w_) + 4);
+  col_hi_.resize(static_cast<size_t>(sub_w_) + 4);
   std::fill(col_lo_.begin(), col_lo_.end(), INFINITY);
   std::fill(col_hi_.begin(), col_hi_.end(), -INFINITY);
   for (int ky = 0; ky < sub_h_; ++ky) {
     const float* rx = sample_x_.data() + static_cast<size_t>(ky) * static_cast<size_t>(sub_w_);
     const float* ry = sample_y_.data() + static_cast<size_t>(ky) * static_cast<size_t>(sub_w_);
-    float ylo = INFINITY;
-    float yhi = -INFINITY;
-    for (int kx = 0; kx < sub_w_; ++kx) {
-      col_lo_[static_cast<size_t>(kx)] = std::min(col_lo_[static_cast<size_t>(kx)], rx[kx]);
-      col_hi_[static_cast<size_t>(kx)] = std::max(col_hi_[static_cast<size_t>(kx)], rx[kx]);
-      ylo = std::min(ylo, ry[kx]);
-      yhi = std::max(yhi, ry[kx]);
+    f4 ylo = splat(INFINITY);
+    f4 yhi = splat(-INFINITY);
+    for (int kx = 0; kx < sub_w_; kx += 4) {
+      const f4 x = load4(rx + kx);
+      // Lanes past the row's end hold the next row's samples: leave them out of this row's y.
+      const f4 y = lanes_below[std::min(sub_w_ - kx, 4)] ? load4(ry + kx) : splat(NAN);
+      float* lo = col_lo_.data() + kx;
+      float* hi = col_hi_.data() + kx;
+      const f4 l = load4(lo);
+      const f4 h4 = load4(hi);
+      store4(lo, x < l ? x : l);
+      store4(hi, x > h4 ? x : h4);
+      ylo = y < ylo ? y : ylo;
+      yhi = y > yhi ? y : yhi;
     }
-    row_lo_[static_cast<size_t>(ky)] = ylo;
-    row_hi_[static_cast<size_t>(ky)] = yhi;
+    row_lo_[static_cast<size_t>(ky)] = std::min(std::min(ylo[0], ylo[1]), std::min(ylo[2], ylo[3]));
+    row_hi_[static_cast<size_t>(ky)] = std::max(std::max(yhi[0], yhi[1]), std::max(yhi[2], yhi[3]));
   }
+  col_lo_.resize(static_cast<size_t>(sub_w_));
+  col_hi_.resize(static_cast<size_t>(sub_w_));
   for (size_t q = 1; q < col_hi_.size(); ++q) col_hi_[q] = std::max(col_hi_[q], col_hi_[q - 1]);
   for (size_t q = col_lo_.size(); q-- > 1;) col_lo_[q - 1] = std::min(col_lo_[q - 1], col_lo_[q]);
   for (size_t q = 1; q < row_hi_.size(); ++q) row_hi_[q] = std::max(row_hi_[q], row_hi_[q - 1]);
