@@ -404,11 +404,22 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
   const float x1f = static_cast<float>(region_.x1);
   const float y0f = static_cast<float>(region_.y0);
   const float y1f = static_cast<float>(region_.y1);
+  float* vzw = vertex_z_.data();
+  if (perspective) {
+    // Four divisions in one instruction (each lane exactly the scalar 1 / z).
+    size_t v = 0;
+    for (; v + 4 <= nverts; v += 4) {
+      const f4 z4 = {gp[3 * v + 2], gp[3 * v + 5], gp[3 * v + 8], gp[3 * v + 11]};
+      store4(vzw + v, splat(1) / z4);
+    }
+    for (; v < nverts; ++v) vzw[v] = 1 / gp[3 * v + 2];
+  } else {
+    for (size_t v = 0; v < nverts; ++v) vzw[v] = gp[3 * v + 2];
+  }
   for (size_t v = 0; v < nverts; ++v) {
     const float x = gp[3 * v];
     const float y = gp[3 * v + 1];
     const float z = gp[3 * v + 2];
-    vertex_z_[v] = perspective ? 1 / z : z;
     const bool finite = std::isfinite(x) && std::isfinite(y) && std::isfinite(z);
     vertex_code_[v] = static_cast<uint8_t>((x < x0f ? left_of : 0) | (x >= x1f ? right_of : 0) |
                                            (y < y0f ? above : 0) | (y >= y1f ? below : 0) |
