@@ -74,7 +74,9 @@ class BucketHider {
   // Busts `grid` into micropolygons and records the fragments it leaves on the region's
   // samples. `sequence` orders fragments at equal depth (the grid's arrival number): results
   // depend only on the grids and their sequence numbers, never on the order of calls from
-  // different buckets. The grid must pass ShadedGrid::check().
+  // different buckets. A sample on an edge shared by two micropolygons (or by the two triangles
+  // of one) belongs to exactly one of them (the fill rule); a micropolygon covers a sample at
+  // most once, bow-ties included. The grid must pass ShadedGrid::check().
   void add(const ShadedGrid& grid, uint32_t sequence);
 
   // Composites every sample's fragments front to back; afterwards resolved() is valid.

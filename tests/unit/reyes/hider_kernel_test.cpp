@@ -3,9 +3,11 @@
 // general path on the same grids (bit-identical resolved samples).
 #include <gtest/gtest.h>
 
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <utility>
 #include <vector>
 
 #include "reyes/hider.h"
@@ -235,29 +237,38 @@ TEST(HiderKernel, FastPathsMatchTheGeneralPathBitForBit) {
   }
 }
 
-TEST(HiderKernel, SamplesOutsideTheRegionAndCellEdgesAreFound) {
-  // A quad whose bound edges fall exactly on sub-cell boundaries (x = 4 + k/4): the candidate
-  // columns come from the samples' real extents, so none of the samples inside is lost.
-  reyes::HiderSettings s;
-  s.xsamples = 4;
-  s.ysamples = 4;
-  s.seed = 5;
-  const reyes::SamplePattern pattern(4, 4, true, 5);
-  reyes::BucketHider hider(s, pattern, reyes::PixelRect{0, 0, 12, 12});
-  hider.add(reyes_test::rect_grid(4.25f, 4.5f, 7.75f, 8.25f, 5, {1, 1, 1}, 1, 7), 0);
-  hider.resolve();
-  for (int y = 0; y < 12; ++y) {
-    for (int x = 0; x < 12; ++x) {
-      const float* off = pattern.offsets(pattern.pattern_of(x, y));
-      for (int k = 0; k < 16; ++k) {
-        const float sx = static_cast<float>(x) + off[2 * k];
-        const float sy = static_cast<float>(y) + off[2 * k + 1];
-        // Hand rule: inside the axis-aligned rectangle (edges never pass through a jittered
-        // sample here: offsets are never multiples of 1/4).
-        const bool in = sx > 4.25f && sx < 7.75f && sy > 4.5f && sy < 8.25f;
-        EXPECT_EQ(hider.resolved(x, y, k)[opacity], in ? 1.0f : 0.0f) << x << "," << y << " " << k;
+TEST(HiderKernel, CandidateRectanglesFindEverySampleInside) {
+  // A quad whose bound edges fall exactly on sub-cell boundaries for 4 × 4 samples
+  // (x = 4 + k/4): the candidate columns come from the samples' real extents, so none of the
+  // samples inside is lost. 5 × 3 checks the sample positions of a width that is not a
+  // multiple of the 4-wide copies. Expected coverage from the pattern's own offsets.
+  for (const auto& [xs, ys] : {std::pair{4, 4}, std::pair{5, 3}}) {
+    reyes::HiderSettings s;
+    s.xsamples = xs;
+    s.ysamples = ys;
+    s.seed = 5;
+    const reyes::SamplePattern pattern(xs, ys, true, 5);
+    reyes::BucketHider hider(s, pattern, reyes::PixelRect{0, 0, 12, 12});
+    hider.add(reyes_test::rect_grid(4.25f, 4.5f, 7.75f, 8.25f, 5, {1, 1, 1}, 1, 7), 0);
+    hider.resolve();
+    int covered = 0;
+    for (int y = 0; y < 12; ++y) {
+      for (int x = 0; x < 12; ++x) {
+        const float* off = pattern.offsets(pattern.pattern_of(x, y));
+        for (int k = 0; k < xs * ys; ++k) {
+          const float sx = static_cast<float>(x) + off[2 * k];
+          const float sy = static_cast<float>(y) + off[2 * k + 1];
+          // Hand rule: inside the axis-aligned rectangle (no jittered sample of this seed
+          // lies exactly on its edges).
+          const bool in = sx > 4.25f && sx < 7.75f && sy > 4.5f && sy < 8.25f;
+          covered += in;
+          EXPECT_EQ(hider.resolved(x, y, k)[opacity], in ? 1.0f : 0.0f)
+              << xs << "x" << ys << " " << x << "," << y << " " << k;
+        }
       }
     }
+    // 3.5 × 3.75 pixels of xs·ys samples each, within the stratification error.
+    EXPECT_NEAR(covered, 3.5 * 3.75 * xs * ys, 0.1 * 3.5 * 3.75 * xs * ys);
   }
 }
 
