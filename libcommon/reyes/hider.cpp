@@ -273,23 +273,9 @@ void BucketHider::reset(PixelRect region) {
          static_cast<size_t>(kx % xs)) *
         stride;
   }
-  // Every sample starts empty: no colour, no opacity, depth FLT_MAX, AOVs 0.
+  // Records are written by the opaque fragments that reach them and, for the samples no opaque
+  // fragment reaches, by resolve(): each once, not cleared first.
   resolved_.resize(n * stride);
-  float* r = resolved_.data();
-  if (stride == 8) {
-    const f4 head = {0, 0, 0, 0};
-    const f4 tail = {0, 0, FLT_MAX, 0};
-    for (size_t q = 0; q < n; ++q) {
-      store4(r + 8 * q, head);
-      store4(r + 8 * q + 4, tail);
-    }
-  } else {
-    for (size_t q = 0; q < n; ++q) {
-      float* o = r + stride * q;
-      std::fill(o, o + stride, 0.0f);
-      o[sample_layout::depth] = FLT_MAX;
-    }
-  }
   // Monotone extents of the sample columns and rows (see col_hi_), which turn a bound into
   // exactly the sub-cell columns and rows that can hold a sample inside it.
   row_lo_.resize(static_cast<size_t>(sub_h_));
@@ -723,6 +709,23 @@ void BucketHider::resolve() {
                        std::min(settings_.zthreshold[2], 1.0f)};
   nearest_set_.resize(settings_.aovs.size());
   aov_value_.resize(static_cast<size_t>(aov_floats_));
+  // Samples no opaque fragment reached: empty (no colour, no opacity, depth FLT_MAX, AOVs 0)
+  // until the fragments below, if any, are composited over nothing.
+  {
+    const f4 head = {0, 0, 0, 0};
+    const f4 tail = {0, 0, FLT_MAX, 0};
+    const float* dz = depth_.data();
+    for (int ky = 0; ky < sub_h_; ++ky) {
+      float* out_row = resolved_.data() + row_out_[static_cast<size_t>(ky)];
+      for (int kx = 0; kx < sub_w_; ++kx, ++dz) {
+        if (*dz < INFINITY) continue;
+        float* r = out_row + col_out_[static_cast<size_t>(kx)];
+        store4(r, head);
+        store4(r + 4, tail);
+        std::fill(r + sample_layout::aovs, r + stride_, 0.0f);
+      }
+    }
+  }
   // Samples with only an opaque fragment (or none) are final already; the others are
   // composited here.
   for (size_t next = 0; next < fragments_.size();) {
