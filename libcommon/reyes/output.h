@@ -6,12 +6,8 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
-#include <memory>
-#include <new>
 #include <optional>
 #include <string>
-#include <type_traits>
-#include <utility>
 #include <vector>
 
 #include "image/image.h"
@@ -116,32 +112,11 @@ constexpr int depth = 7;
 constexpr int aovs = 8;
 }  // namespace finished_layout
 
-// An allocator whose value-less construct() leaves floats uninitialised: finish() writes every
-// value of a frame that is tens of megabytes, so zero-filling it first is a pass for nothing.
-template <class T>
-struct UninitializedAllocator : std::allocator<T> {
-  template <class U>
-  struct rebind {
-    using other = UninitializedAllocator<U>;
-  };
-  UninitializedAllocator() = default;
-  template <class U>
-  UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
-  template <class U>
-  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
-    ::new (static_cast<void*>(p)) U;
-  }
-  template <class U, class... Args>
-  void construct(U* p, Args&&... args) {
-    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
-  }
-};
-
 // The pixels after exposure and imager, still float: what every display quantizes its way.
 struct FinishedImage {
   PixelRect window;
   int channels = 0;
-  std::vector<float, UninitializedAllocator<float>> data;  // every value set by finish()
+  std::vector<float> data;
   const float* pixel(int x, int y) const {
     return data.data() + (static_cast<size_t>(y - window.y0) * static_cast<size_t>(window.width()) +
                           static_cast<size_t>(x - window.x0)) *
