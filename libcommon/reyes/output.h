@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -33,6 +34,44 @@ struct Quantizer {
   // code / 65535 for uint16, otherwise the value itself.
   float stored(float code) const;
 };
+
+// Inline: the displays call these once per channel of every pixel.
+inline float Quantizer::code(float v, float xi) const {
+  if (is_float()) return v;
+  const double x = static_cast<double>(zero) + static_cast<double>(v) * (one - zero) +
+                   static_cast<double>(dither) * xi;
+  const double y = x + 0.5;
+  double q;
+  if (y > -9e15 && y < 9e15) {
+    // floor() without the library call (no rounding instruction on baseline x86-64): the
+    // integer conversion truncates, exactly, towards zero.
+    q = static_cast<double>(static_cast<int64_t>(y));
+    if (q > y) q -= 1;
+  } else {
+    q = std::floor(y);  // huge or NaN (which fails both tests above)
+  }
+  if (!(q >= min)) q = min;  // NaN goes to min
+  if (q > max) q = max;
+  return static_cast<float>(q);
+}
+
+inline image::PixelType Quantizer::pixel_type() const {
+  if (is_float()) return image::PixelType::float32;
+  if (min >= 0 && max <= 255) return image::PixelType::uint8;
+  if (min >= 0 && max <= 65535) return image::PixelType::uint16;
+  return image::PixelType::float32;
+}
+
+inline float Quantizer::stored(float code) const {
+  switch (pixel_type()) {
+    case image::PixelType::uint8:
+      return code / 255.0f;
+    case image::PixelType::uint16:
+      return code / 65535.0f;
+    default:
+      return code;
+  }
+}
 
 // RenderMan's defaults: colour "rgba" 255 0 255 0.5; depth "z" 0 0 0 0 (float).
 Quantizer default_color_quantizer();
