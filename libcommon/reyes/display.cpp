@@ -383,17 +383,24 @@ bool write_image_file(const DisplaySpec& spec, const DisplayImage& di, const Fai
                                                      "bmp",  "ppm",  "pnm", "sgi", "dpx"};
   bool by_extension = false;
   for (const char* e : image_extensions) by_extension = by_extension || ext == e;
+  const char* staged_ext = spec.type == "openexr" || spec.type == "exr" ? "exr"
+                           : spec.type == "png"                         ? "png"
+                                                                        : "tif";
+  const bool tiff = by_extension ? ext == "tif" || ext == "tiff" : staged_ext[0] == 't';
+  image::WriteOptions options = di.options;
+  // Renders are written often and read back rarely: zlib's fastest level takes a third of the
+  // default level's time for a file about a third larger (1800×1200 8-bit RGBA: 0.07 s against
+  // 0.20 s). A Display "compression" parameter still chooses.
+  if (tiff && options.compression.empty()) options.compression = "zip:1";
   try {
     if (by_extension) {
-      image::write(spec.name, di.pixels, di.options);
+      image::write(spec.name, di.pixels, options);
       return true;
     }
     std::string staged = spec.name;
     staged += ".ribkit-stage.";
-    staged += spec.type == "openexr" || spec.type == "exr" ? "exr"
-              : spec.type == "png"                         ? "png"
-                                                           : "tif";
-    image::write(staged, di.pixels, di.options);
+    staged += staged_ext;
+    image::write(staged, di.pixels, options);
     if (std::rename(staged.c_str(), spec.name.c_str()) != 0) {
       std::remove(staged.c_str());
       std::string why = "cannot rename the finished file onto '";

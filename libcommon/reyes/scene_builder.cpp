@@ -1,6 +1,7 @@
 #include "reyes/scene_builder.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -472,6 +473,8 @@ void SceneBuilder::Impl::render_world() {
 
   // Called from the pipeline's worker threads: reads the shared objects above only (the map
   // system is thread-safe), and sends messages and printf text to the grid's own output.
+  // Per-point globals no shader of a grid reads, and so never filled (summed over threads).
+  std::atomic<uint64_t> globals_skipped{0};
   const ShadeGrid shade = [&](uint32_t k, uint64_t seed, geom::Grid&& g,
                               const geom::Decision& decision, base::Diagnostics& grid_diag,
                               GridOutput& out) -> std::optional<ShadedGrid> {
@@ -531,6 +534,7 @@ void SceneBuilder::Impl::render_world() {
     ro.flip_normals = g.flip_orientation;
     ro.warnings = &warnings;
     runner.run(gl, ro);
+    globals_skipped += runner.stats().globals_skipped;
 
     ShadedGrid sg = ShadedGrid::sized(g.usize, g.vsize);
     const std::vector<float>& P = runner.P();
@@ -618,6 +622,7 @@ void SceneBuilder::Impl::render_world() {
   stats.seconds_hide = renderer.stats().hide_seconds + renderer.stats().filter_seconds;
   stats.sample_hits = renderer.stats().hider.sample_hits;
   stats.shaded_points = pstats.shaded_points;
+  stats.shading_globals_skipped = globals_skipped.load();
 
   const auto out_start = Clock::now();
   OutputSettings os;

@@ -50,6 +50,7 @@ struct FrameStats {
   uint64_t grids = 0;
   uint64_t micropolygons = 0;
   uint64_t shaded_points = 0;
+  uint64_t shading_globals_skipped = 0;  // per-point globals no shader read (not computed)
   uint64_t sample_hits = 0;
   // Thread seconds (summed over the workers, which overlap): split, dice and shade; sample,
   // composite and filter; the occlusion tests' hides. seconds_render is the pipeline's wall time.
