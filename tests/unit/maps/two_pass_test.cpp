@@ -205,7 +205,9 @@ TEST_F(TwoPass, MissingMapsWarnOncePerMapNamingTheShader) {
   rib += "Surface \"paintedplastic\" \"texturename\" \"none.tx\"\n";
   rib += "Translate 0 0 5\nSphere 1 -1 1 360\n";
   rib += "Surface \"shinymetal\" \"texturename\" \"none.env\"\n";
-  rib += "Translate 0 0 1\nSphere 3 -3 3 360\n";
+  // Behind the first sphere and seen around it: a hidden surface is never shaded (occlusion
+  // culling), so it would not warn.
+  rib += "Translate 0 0 10\nSphere 3 -3 3 360\n";
   rib += "WorldEnd\n";
   auto msgs = render(rib);
   EXPECT_EQ(errors(msgs), 0);
