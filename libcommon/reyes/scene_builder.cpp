@@ -582,6 +582,7 @@ void SceneBuilder::Impl::render_world() {
     live_specs.push_back(DisplaySpec::from_request(d.name, d.type, d.mode));
     live_specs.back().loc = d.loc;
   }
+  // Exposure and quantizers of the frame; the files' settings add the imager below.
   OutputSettings preview;
   preview.gain = opt.gain;
   preview.gamma = opt.gamma;
@@ -625,12 +626,7 @@ void SceneBuilder::Impl::render_world() {
   stats.shading_globals_skipped = globals_skipped.load();
 
   const auto out_start = Clock::now();
-  OutputSettings os;
-  os.gain = opt.gain;
-  os.gamma = opt.gamma;
-  os.color = quantizer(opt.color_quantizer);
-  os.depth = quantizer(opt.depth_quantizer);
-  os.seed = static_cast<uint64_t>(stats.frame);
+  OutputSettings os = preview;
   if (opt.imager) {
     if (opt.imager->name == "background") {
       std::array<float, 3> bg{1, 1, 1};
