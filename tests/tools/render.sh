@@ -40,6 +40,14 @@ check "--resolution --samples --stats exit 0" test $? -eq 0
 check "--resolution sets the size" grep -q "64x48" <("$imgview" info small.tif)
 check "--stats writes JSON with micropolygons" grep -q '"micropolygons": [1-9]' stats.json
 check "--stats reports primitives culled before dicing" grep -q '"culled_before_dicing"' stats.json
+cp "$seed/82_spheres.rib" mine.rib
+"$render" --stats mine.rib 2>err </dev/null
+check "--stats with a scene's name is a usage error (exit 2)" test $? -eq 2
+check "--stats scene.rib leaves the scene alone" cmp -s mine.rib "$seed/82_spheres.rib"
+check "--stats scene.rib says why" grep -q "looks like an input" err
+"$render" -o small2.tif --resolution 16x12 --stats no/such/dir/s.json "$seed/82_spheres.rib" 2>err
+check "an unwritable --stats file is a data error (exit 1)" test $? -eq 1
+check "an unwritable --stats file is named" grep -q "no/such/dir/s.json: cannot write" err
 "$render" -o crop.tif --resolution 64x48 --crop 0 0.5 0 0.5 "$seed/82_spheres.rib" 2>err
 check "--crop writes the crop window's size" grep -q "32x24" <("$imgview" info crop.tif)
 

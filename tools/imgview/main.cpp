@@ -204,9 +204,11 @@ int main(int argc, char** argv) {
       "  imgview diff A B [options]    metrics, verdict and exit status like OpenImageIO's idiff\n"
       "  imgview info FILE...          size, channels, data type, tiles, mip levels, metadata\n"
       "  imgview --montage OUT FILE... a labelled contact sheet of the images side by side\n"
-      "  imgview FILE...               each file's size and type and a preview in the terminal\n"
-      "                                (24-bit colour half-blocks scaled to its width; the\n"
-      "                                window viewer for $DISPLAY is not built yet)\n"
+      "  imgview FILE...               with $DISPLAY set: a window (zoom +/-/wheel/1/f, pan\n"
+      "                                arrows/drag, channels r g b a z c, exposure e/E, gamma\n"
+      "                                ]/[, 0 resets, n/p next/previous, q quits); otherwise\n"
+      "                                each file's size and type and a preview in the terminal\n"
+      "                                (24-bit colour half-blocks scaled to its width)\n"
       "Exit status: 0 ok (diff: match or warn), 1 the images differ (diff: fail),\n"
       "2 usage or file error (missing file, different size or channel count).",
       "imgview"};

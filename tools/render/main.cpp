@@ -37,6 +37,16 @@ bool parse_size(const std::string& text, int& w, int& h) {
   return w >= 1 && h >= 1 && w <= 65536 && h <= 65536;
 }
 
+// --stats takes the file to write: "--stats scene.rib" would replace the scene with JSON.
+bool looks_like_input(const std::string& path) {
+  for (const char* ext : {".rib", ".rib.gz", ".ribz", ".sl"}) {
+    const std::string e = ext;
+    if (path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0)
+      return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -149,6 +159,11 @@ int main(int argc, char** argv) {
       return ok ? app::kOk : app::kDataError;
     }
 
+    if (!stats_file.empty() && looks_like_input(stats_file)) {
+      std::cerr << "render: --stats " << stats_file
+                << ": that looks like an input; --stats names the JSON file to write\n";
+      return app::kUsage;
+    }
     reyes::RenderOverrides o;
     o.threads = threads;
     if (!crop.empty()) o.crop = std::array<float, 4>{crop[0], crop[1], crop[2], crop[3]};
@@ -187,8 +202,12 @@ int main(int argc, char** argv) {
       getrusage(RUSAGE_SELF, &usage);
       double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::ofstream(stats_file) << reyes::stats_json(frames, seconds,
-                                                     static_cast<size_t>(usage.ru_maxrss) * 1024);
+      std::ofstream out(stats_file);
+      out << reyes::stats_json(frames, seconds, static_cast<size_t>(usage.ru_maxrss) * 1024);
+      if (!out.flush()) {
+        std::cerr << "render: --stats " << stats_file << ": cannot write\n";
+        return app::kDataError;
+      }
     }
     return diag.has_errors() ? app::kDataError : app::kOk;
   });
