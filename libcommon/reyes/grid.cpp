@@ -29,4 +29,25 @@ std::string ShadedGrid::check() const {
   return {};
 }
 
+bool every_micropolygon_faces_away(const float* xy, size_t stride, int usize, int vsize,
+                                   FaceCull cull) {
+  if (cull == FaceCull::none || usize < 2 || vsize < 2) return false;
+  const size_t nu = static_cast<size_t>(usize);
+  for (size_t j = 0; j + 1 < static_cast<size_t>(vsize); ++j) {
+    for (size_t i = 0; i + 1 < nu; ++i) {
+      const size_t vid[4] = {j * nu + i, j * nu + i + 1, (j + 1) * nu + i + 1, (j + 1) * nu + i};
+      // The same float operations, in the same order, as BucketHider::add_grid's test.
+      float area = 0;
+      for (int k = 0; k < 4; ++k) {
+        const float* a = xy + stride * vid[k];
+        const float* b = xy + stride * vid[(k + 1) % 4];
+        area += a[0] * b[1] - b[0] * a[1];
+      }
+      const bool culled = cull == FaceCull::negative_area ? area < 0 : area > 0;
+      if (!culled) return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace reyes

@@ -2,6 +2,7 @@
 // projected (raster x, y) and shaded (Ci, Oi); the hider needs nothing else.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -48,5 +49,13 @@ struct ShadedGrid {
   // Empty when the arrays match the sizes; otherwise a sentence saying what is wrong.
   std::string check() const;
 };
+
+// True when the hider's facing test (FaceCull) drops every micropolygon of a usize × vsize grid
+// whose raster x, y are xy[stride * v], xy[stride * v + 1] for vertex v: each quad's shoelace sum
+// is formed in the hider's order (so the answer is exact, not a tolerance) and has the culled
+// sign. False for FaceCull::none, for grids smaller than 2 × 2 and whenever some quad's sum is
+// zero or not a number (the hider keeps those, or drops them by other tests).
+bool every_micropolygon_faces_away(const float* xy, size_t stride, int usize, int vsize,
+                                   FaceCull cull);
 
 }  // namespace reyes

@@ -65,6 +65,8 @@ std::string stats_json(const std::vector<FrameStats>& frames, double seconds_tot
     field("micropolygons", f.micropolygons);
     field("shaded_points", f.shaded_points);
     field("shading_globals_skipped", f.shading_globals_skipped);
+    field("backfacing_grids", f.backfacing_grids);
+    field("backfacing_points", f.backfacing_points);
     field("sample_hits", f.sample_hits);
     seconds("seconds_dice_shade", f.seconds_dice_shade);
     seconds("seconds_hide", f.seconds_hide);

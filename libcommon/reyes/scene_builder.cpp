@@ -150,6 +150,14 @@ class GridServices final : public shading::Services {
   std::string& printed_;
 };
 
+// Whether the shader of `inst` assigns P (for a surface: the grid then moves).
+bool writes_p(const shading::vm::Instance* inst) {
+  if (inst == nullptr) return false;
+  const shading::ir::Program& p = inst->program();
+  const int k = p.find_symbol("P");
+  return k >= 0 && p.symbols[k].kind == shading::ir::SymbolKind::global && p.symbols[k].written;
+}
+
 }  // namespace
 
 struct SceneBuilder::Impl {
@@ -439,6 +447,10 @@ void SceneBuilder::Impl::render_world() {
   struct ItemShading {
     shading::vm::ShaderSet set;
     std::unique_ptr<RenderServices> services;
+    // The hider drops this item's micropolygons that face away (Sides 1, culling on).
+    FaceCull cull = FaceCull::none;
+    // Its grids' raster positions are known before shading: no shader moves P.
+    bool fixed_p = false;
   };
   std::vector<ItemShading> shading_of(items.size());
   std::vector<PipelineItem> work(items.size());
@@ -464,6 +476,14 @@ void SceneBuilder::Impl::render_world() {
     shading_of[k].services = std::make_unique<RenderServices>(
         scene, a, item.object_to_camera,
         a.surface ? std::optional(a.surface->shader_to_camera) : std::nullopt);
+    if (a.sides == 1 && a.cull_backfacing) {
+      // Facing away: dPdu × dPdv (or its negation when Ng is flipped) points away from the
+      // eye, which with raster y down is a negative shoelace area (see reyes/grid.h); the
+      // flip is the grid's, so only whether to cull is fixed here.
+      shading_of[k].cull = FaceCull::negative_area;
+    }
+    // A displacement moves P; a surface may assign it (the result is its P, grid_runner.h).
+    shading_of[k].fixed_p = set.displacement == nullptr && !writes_p(set.surface);
     work[k].primitive = item.primitive.get();
     work[k].dice = dice;
     work[k].dice.shading_rate = a.shading_rate;
@@ -475,10 +495,35 @@ void SceneBuilder::Impl::render_world() {
   // system is thread-safe), and sends messages and printf text to the grid's own output.
   // Per-point globals no shader of a grid reads, and so never filled (summed over threads).
   std::atomic<uint64_t> globals_skipped{0};
+  // Grids dropped before shading because every micropolygon faces away, and their vertices.
+  std::atomic<uint64_t> backfacing_grids{0}, backfacing_points{0};
   const ShadeGrid shade = [&](uint32_t k, uint64_t seed, geom::Grid&& g,
                               const geom::Decision& decision, base::Diagnostics& grid_diag,
                               GridOutput& out) -> std::optional<ShadedGrid> {
     const state::Attributes& a = *items[k].attributes;
+    const ItemShading& ish = shading_of[k];
+    FaceCull cull = ish.cull;
+    if (cull != FaceCull::none && g.flip_orientation) cull = FaceCull::positive_area;
+    // When no shader moves P, the raster positions are those of the diced P (bit for bit the
+    // ones computed after shading): a grid the hider would drop entirely is not shaded, as
+    // PRMan does for back-facing grids (its printf text and messages are not produced).
+    // Behind the eye, projections are not usable: such grids are always shaded.
+    ShadedGrid sg = ShadedGrid::sized(g.usize, g.vsize);
+    const bool projected = cull != FaceCull::none && ish.fixed_p && !decision.crosses_near;
+    if (projected) {
+      for (size_t i = 0; i < g.size(); ++i) {
+        Imath::V3f pr;
+        camera_to_raster.multVecMatrix(g.P[i], pr);
+        sg.p[3 * i] = pr.x;
+        sg.p[3 * i + 1] = pr.y;
+        sg.p[3 * i + 2] = g.P[i].z;
+      }
+      if (every_micropolygon_faces_away(sg.p.data(), 3, g.usize, g.vsize, cull)) {
+        ++backfacing_grids;
+        backfacing_points += g.size();
+        return std::nullopt;
+      }
+    }
     shading::vm::GridGlobals gl;
     gl.usize = g.usize;
     gl.vsize = g.vsize;
@@ -536,13 +581,14 @@ void SceneBuilder::Impl::render_world() {
     runner.run(gl, ro);
     globals_skipped += runner.stats().globals_skipped;
 
-    ShadedGrid sg = ShadedGrid::sized(g.usize, g.vsize);
     const std::vector<float>& P = runner.P();
     const std::vector<float>& ci = runner.Ci();
     const std::vector<float>& oi = runner.Oi();
     for (size_t i = 0; i < n; ++i) {
       Imath::V3f pc(P[3 * i], P[3 * i + 1], P[3 * i + 2]), pr;
-      if (decision.crosses_near && pc.z < opt.near_clip) {
+      if (projected) {
+        // Already there (P did not move).
+      } else if (decision.crosses_near && pc.z < opt.near_clip) {
         // Behind the eye: no usable projection; the hider drops non-finite vertices.
         const float nan = std::numeric_limits<float>::quiet_NaN();
         sg.p[3 * i] = sg.p[3 * i + 1] = nan;
@@ -560,10 +606,7 @@ void SceneBuilder::Impl::render_world() {
     sg.matte = a.matte;
     sg.interpolation =
         a.smooth_shading ? ShadingInterpolation::smooth : ShadingInterpolation::constant;
-    // Facing away: dPdu × dPdv (or its negation when Ng is flipped) points away from the
-    // eye, which with raster y down is a negative shoelace area (see reyes/grid.h).
-    if (a.sides == 1 && a.cull_backfacing)
-      sg.cull = g.flip_orientation ? FaceCull::positive_area : FaceCull::negative_area;
+    sg.cull = cull;
     return sg;
   };
 
@@ -622,7 +665,10 @@ void SceneBuilder::Impl::render_world() {
   stats.seconds_occlusion = pstats.occlusion_seconds;
   stats.seconds_hide = renderer.stats().hide_seconds + renderer.stats().filter_seconds;
   stats.sample_hits = renderer.stats().hider.sample_hits;
-  stats.shaded_points = pstats.shaded_points;
+  // The pipeline counts every diced vertex as shaded; back-facing grids were not.
+  stats.shaded_points = pstats.shaded_points - backfacing_points.load();
+  stats.backfacing_grids = backfacing_grids.load();
+  stats.backfacing_points = backfacing_points.load();
   stats.shading_globals_skipped = globals_skipped.load();
 
   const auto out_start = Clock::now();

@@ -49,7 +49,9 @@ struct FrameStats {
   uint64_t stitched_vertices = 0;  // grid boundary vertices moved to close cracks
   uint64_t grids = 0;
   uint64_t micropolygons = 0;
-  uint64_t shaded_points = 0;
+  uint64_t shaded_points = 0;            // vertices of the grids the shaders ran on
+  uint64_t backfacing_grids = 0;         // grids dropped unshaded: every micropolygon faces away
+  uint64_t backfacing_points = 0;        // their vertices
   uint64_t shading_globals_skipped = 0;  // per-point globals no shader read (not computed)
   uint64_t sample_hits = 0;
   // Thread seconds (summed over the workers, which overlap): split, dice and shade; sample,
