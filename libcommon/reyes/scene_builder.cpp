@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <set>
 #include <thread>
 
@@ -148,6 +149,35 @@ class GridServices final : public shading::Services {
  private:
   const shading::Services& base_;
   std::string& printed_;
+};
+
+// The machine caches of the shading calls in flight: a call borrows one (CacheLoan) and gives
+// it back, so there are never more than the calls running at once (the pipeline's workers).
+struct CachePool {
+  std::mutex mutex;
+  std::vector<std::unique_ptr<shading::vm::MachineCache>> free;
+};
+
+struct CacheLoan {
+  explicit CacheLoan(CachePool& p) : pool(p) {
+    {
+      std::lock_guard<std::mutex> lock(pool.mutex);
+      if (!pool.free.empty()) {
+        cache = std::move(pool.free.back());
+        pool.free.pop_back();
+      }
+    }
+    if (!cache) cache = std::make_unique<shading::vm::MachineCache>();
+  }
+  ~CacheLoan() {
+    std::lock_guard<std::mutex> lock(pool.mutex);
+    pool.free.push_back(std::move(cache));
+  }
+  CacheLoan(const CacheLoan&) = delete;
+  CacheLoan& operator=(const CacheLoan&) = delete;
+
+  CachePool& pool;
+  std::unique_ptr<shading::vm::MachineCache> cache;
 };
 
 // Whether the shader of `inst` assigns P (for a surface: the grid then moves).
@@ -491,6 +521,8 @@ void SceneBuilder::Impl::render_world() {
     work[k].loc = item.loc;
   }
 
+  // Machine caches for the shading calls, one per call running at a time.
+  CachePool caches;
   // Called from the pipeline's worker threads: reads the shared objects above only (the map
   // system is thread-safe), and sends messages and printf text to the grid's own output.
   // Per-point globals no shader of a grid reads, and so never filled (summed over threads).
@@ -524,37 +556,51 @@ void SceneBuilder::Impl::render_world() {
         return std::nullopt;
       }
     }
+    // The machines come from a cache this call has to itself (given back on return, also by
+    // an exception): no per-grid allocation of shader storage. Declared before the runner,
+    // which gives its machines back to it when destroyed.
+    CacheLoan loan(caches);
+    shading::vm::GridRunner runner(ish.set, g.usize, g.vsize, loan.cache.get());
+    using shading::vm::Global;
     shading::vm::GridGlobals gl;
     gl.usize = g.usize;
     gl.vsize = g.vsize;
     const size_t n = g.size();
+    // Globals no shader of the grid reads stay empty (GridRunner::needs).
     flatten(g.P, gl.P);
-    flatten(g.N, gl.N);
-    flatten(g.Ng, gl.Ng);
-    flatten(g.dPdu, gl.dPdu);
-    flatten(g.dPdv, gl.dPdv);
+    if (runner.needs(Global::N)) flatten(g.N, gl.N);
+    if (runner.needs(Global::Ng)) flatten(g.Ng, gl.Ng);
+    if (runner.needs(Global::dPdu)) flatten(g.dPdu, gl.dPdu);
+    if (runner.needs(Global::dPdv)) flatten(g.dPdv, gl.dPdv);
     gl.u = std::move(g.u);
     gl.v = std::move(g.v);
     gl.du = std::move(g.du);
     gl.dv = std::move(g.dv);
     gl.s = std::move(g.s);
     gl.t = std::move(g.t);
-    gl.I.resize(3 * n);
-    for (size_t i = 0; i < n; ++i) {
-      // Orthographic: rays run along the view axis (shading.md 6.2).
-      gl.I[3 * i] = perspective ? g.P[i].x : 0;
-      gl.I[3 * i + 1] = perspective ? g.P[i].y : 0;
-      gl.I[3 * i + 2] = g.P[i].z;
-    }
-    gl.Cs.resize(3 * n);
-    gl.Os.resize(3 * n);
-    const geom::GridVar* cs = g.find("Cs");
-    const geom::GridVar* os = g.find("Os");
-    for (size_t i = 0; i < n; ++i)
-      for (int c = 0; c < 3; ++c) {
-        gl.Cs[3 * i + c] = cs ? cs->at(i)[c] : a.color[c];
-        gl.Os[3 * i + c] = os ? os->at(i)[c] : a.opacity[c];
+    if (runner.needs(Global::I)) {
+      gl.I.resize(3 * n);
+      for (size_t i = 0; i < n; ++i) {
+        // Orthographic: rays run along the view axis (shading.md 6.2).
+        gl.I[3 * i] = perspective ? g.P[i].x : 0;
+        gl.I[3 * i + 1] = perspective ? g.P[i].y : 0;
+        gl.I[3 * i + 2] = g.P[i].z;
       }
+    }
+    auto colour = [&](Global which, const char* name, const std::array<float, 3>& constant,
+                      std::vector<float>& dst) {
+      if (!runner.needs(which)) return;
+      dst.resize(3 * n);
+      if (const geom::GridVar* var = g.find(name)) {
+        for (size_t i = 0; i < n; ++i)
+          for (int c = 0; c < 3; ++c) dst[3 * i + c] = var->at(i)[c];
+      } else {
+        for (size_t i = 0; i < n; ++i)
+          for (int c = 0; c < 3; ++c) dst[3 * i + c] = constant[c];
+      }
+    };
+    colour(Global::Cs, "Cs", a.color, gl.Cs);
+    colour(Global::Os, "Os", a.opacity, gl.Os);
     for (const geom::GridVar& v : g.vars) {
       shading::vm::PrimVar pv;
       pv.name = v.name;
@@ -570,7 +616,6 @@ void SceneBuilder::Impl::render_world() {
       gl.primvars.push_back(std::move(pv));
     }
     GridServices services(*shading_of[k].services, out.printed);
-    shading::vm::GridRunner runner(shading_of[k].set, g.usize, g.vsize);
     shading::vm::RunOptions ro;
     ro.services = &services;
     ro.diagnostics = &grid_diag;

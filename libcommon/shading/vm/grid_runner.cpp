@@ -17,9 +17,6 @@ struct GridRunner::Light {
 
 namespace {
 
-constexpr const char* kGlobalNames[kGlobalCount] = {
-    "P", "N", "Ng", "dPdu", "dPdv", "dPdtime", "I", "Cs", "Os", "u", "v", "du", "dv", "s", "t"};
-
 // Whether load_globals gives `sh` the global `g`: one rule for loading and for needs(), so the
 // two cannot disagree.
 bool loads(const Shader& sh, Global g) {
@@ -30,21 +27,17 @@ bool loads(const Shader& sh, Global g) {
   switch (g) {
     case Global::P:
     case Global::N:
-      return lit || sh.reads(global_name(g));
+      return lit || sh.reads(g);
     case Global::Ng:
     case Global::du:
     case Global::dv:
-      return grid || sh.reads(global_name(g));
+      return grid || sh.reads(g);
     default:
-      return sh.reads(global_name(g));
+      return sh.reads(g);
   }
 }
 
 }  // namespace
-
-const char* global_name(Global g) {
-  return kGlobalNames[static_cast<int>(g)];
-}
 
 GridGlobals GridGlobals::harness_default(int usize, int vsize) {
   GridGlobals g;
@@ -90,10 +83,12 @@ GridGlobals GridGlobals::harness_default(int usize, int vsize) {
   return g;
 }
 
-GridRunner::GridRunner(const ShaderSet& shaders, int usize, int vsize)
-    : set_(shaders), usize_(std::max(1, usize)), vsize_(std::max(1, vsize)) {
-  auto make = [&](const Instance* inst) {
-    return inst != nullptr ? std::make_unique<Machine>(inst->shader, usize_, vsize_) : nullptr;
+GridRunner::GridRunner(const ShaderSet& shaders, int usize, int vsize, MachineCache* cache)
+    : set_(shaders), usize_(std::max(1, usize)), vsize_(std::max(1, vsize)), cache_(cache) {
+  auto make = [&](const Instance* inst) -> std::unique_ptr<Machine> {
+    if (inst == nullptr) return nullptr;
+    if (cache_ != nullptr) return cache_->take(inst->shader, usize_, vsize_);
+    return std::make_unique<Machine>(inst->shader, usize_, vsize_);
   };
   displacement_ = make(set_.displacement);
   surface_ = make(set_.surface);
@@ -120,7 +115,13 @@ GridRunner::GridRunner(const ShaderSet& shaders, int usize, int vsize)
   }
 }
 
-GridRunner::~GridRunner() = default;
+GridRunner::~GridRunner() {
+  if (cache_ == nullptr) return;
+  cache_->give(std::move(displacement_));
+  cache_->give(std::move(surface_));
+  cache_->give(std::move(atmosphere_));
+  for (auto& l : lights_) cache_->give(std::move(l->machine));
+}
 
 std::vector<std::string> GridRunner::globals_read() const {
   static const char* const kNames[] = {"P",  "N",  "Ng", "dPdu", "dPdv", "dPdtime",
@@ -195,7 +196,7 @@ void GridRunner::load_globals(Machine& m, const GridGlobals& g) {
   const Shader& sh = m.shader();
   // Only what the shader reads (see loads()); the rest of its storage stays zero.
   auto vec = [&](Global which, const std::vector<float>& data, int per) {
-    if (loads(sh, which)) put(m.global(global_name(which)), data, per, n);
+    if (loads(sh, which)) put(m.global(which), data, per, n);
   };
   vec(Global::P, g.P, 3);
   vec(Global::N, g.N, 3);
@@ -212,11 +213,11 @@ void GridRunner::load_globals(Machine& m, const GridGlobals& g) {
   vec(Global::dv, g.dv, 1);
   vec(Global::s, g.s, 1);
   vec(Global::t, g.t, 1);
-  put_uniform(m.global("E"), g.E, 3, n);
-  put_uniform(m.global("time"), &g.time, 1, n);
-  put_uniform(m.global("dtime"), &g.dtime, 1, n);
+  put_uniform(m.global(Global::E), g.E, 3, n);
+  put_uniform(m.global(Global::time), &g.time, 1, n);
+  put_uniform(m.global(Global::dtime), &g.dtime, 1, n);
   const float ncomps = 3;
-  put_uniform(m.global("ncomps"), &ncomps, 1, n);
+  put_uniform(m.global(Global::ncomps), &ncomps, 1, n);
 }
 
 // After displacement: dPdu, dPdv by the grid differences of 6.2 (centred, one-sided edges of
@@ -314,27 +315,27 @@ bool GridRunner::run(const GridGlobals& globals, const RunOptions& options) {
     load_globals(*displacement_, g);
     caller_ = displacement_.get();
     ok = displacement_->run(opt_) && ok;
-    get(displacement_->global("P"), g.P, n);
-    get(displacement_->global("N"), g.N, n);
+    get(displacement_->global(Global::P), g.P, n);
+    get(displacement_->global(Global::N), g.N, n);
     recompute_geometry(g);
   }
   if (surface_) {
     load_globals(*surface_, *gp);
-    put(surface_->global("Ci"), ci_, 3, n);
-    put(surface_->global("Oi"), oi_, 3, n);
+    put(surface_->global(Global::Ci), ci_, 3, n);
+    put(surface_->global(Global::Oi), oi_, 3, n);
     caller_ = surface_.get();
     ok = surface_->run(opt_) && ok;
-    get(surface_->global("Ci"), ci_, n);
-    get(surface_->global("Oi"), oi_, n);
+    get(surface_->global(Global::Ci), ci_, n);
+    get(surface_->global(Global::Oi), oi_, n);
   }
   if (atmosphere_) {
     load_globals(*atmosphere_, *gp);
-    put(atmosphere_->global("Ci"), ci_, 3, n);
-    put(atmosphere_->global("Oi"), oi_, 3, n);
+    put(atmosphere_->global(Global::Ci), ci_, 3, n);
+    put(atmosphere_->global(Global::Oi), oi_, 3, n);
     caller_ = atmosphere_.get();
     ok = atmosphere_->run(opt_) && ok;
-    get(atmosphere_->global("Ci"), ci_, n);
-    get(atmosphere_->global("Oi"), oi_, n);
+    get(atmosphere_->global(Global::Ci), ci_, n);
+    get(atmosphere_->global(Global::Oi), oi_, n);
   }
   // P and N as the last of displacement and surface left them (copied out on request).
   result_machine_ = surface_ ? surface_.get() : displacement_.get();
@@ -366,20 +367,24 @@ const LightSample* GridRunner::evaluate(Light& l, const builtins::Value& positio
       for (int i = 0; i < n; ++i) std::copy_n(position.at(i), 3, pos.data() + 3 * i);
     }
   }
-  if (!l.machine) l.machine = std::make_unique<Machine>(l.instance->shader, usize_, vsize_);
+  if (!l.machine) {
+    l.machine = cache_ != nullptr ? cache_->take(l.instance->shader, usize_, vsize_)
+                                  : std::make_unique<Machine>(l.instance->shader, usize_, vsize_);
+  }
   Machine& m = *l.machine;
   m.reset();
   bind_parameters(*l.instance, m, {});
   if (cur_ != nullptr) load_globals(m, *cur_);
-  if (m.shader().has_illuminate() || m.shader().reads("Ps")) put(m.global("Ps"), pos, 3, n);
+  if (m.shader().has_illuminate() || m.shader().reads(Global::Ps))
+    put(m.global(Global::Ps), pos, 3, n);
   // P of a non-area light: its origin in "current" space (shading.md 1.6).
   const Imath::M44f& sm = l.instance->shader_to_current;
   const float origin[3] = {sm[3][0], sm[3][1], sm[3][2]};
-  put_uniform(m.global("P"), origin, 3, n);
+  put_uniform(m.global(Global::P), origin, 3, n);
   // solar() without arguments faces the surface: L = -N of the surface point.
-  if (caller_ != nullptr && (m.shader().reads("N") || m.shader().solar_faces_surface())) {
-    builtins::Value sn = caller_->global("N");
-    builtins::Value ln = m.global("N");
+  if (caller_ != nullptr && (m.shader().reads(Global::N) || m.shader().solar_faces_surface())) {
+    builtins::Value sn = caller_->global(Global::N);
+    builtins::Value ln = m.global(Global::N);
     if (sn.f != nullptr && ln.f != nullptr) {
       for (int i = 0; i < (ln.type.is_varying() ? n : 1); ++i) std::copy_n(sn.at(i), 3, ln.at(i));
     }
@@ -388,7 +393,7 @@ const LightSample* GridRunner::evaluate(Light& l, const builtins::Value& positio
   m.run(opt_);
   caller_ = saved;
   l.valid = true;
-  l.sample.L = m.global("L").f;
+  l.sample.L = m.global(Global::L).f;
   l.unit.resize(static_cast<size_t>(n) * 3);
   if (l.sample.L != nullptr) {
     for (int i = 0; i < n; ++i) {
@@ -401,8 +406,8 @@ const LightSample* GridRunner::evaluate(Light& l, const builtins::Value& positio
     }
   }
   l.sample.Ln = l.unit.data();
-  l.sample.Cl = m.global("Cl").f;
-  l.sample.Ol = m.global("Ol").f;
+  l.sample.Cl = m.global(Global::Cl).f;
+  l.sample.Ol = m.global(Global::Ol).f;
   l.sample.lit = m.lit().data();
   l.sample.machine = &m;
   // L, Cl, Ol are read as 3 floats per point; a light whose program holds them uniform
@@ -414,8 +419,8 @@ void GridRunner::fetch_pn() const {
   if (have_pn_) return;
   const int n = usize_ * vsize_;
   if (result_machine_ != nullptr) {
-    get(result_machine_->global("P"), p_, n);
-    get(result_machine_->global("N"), n_, n);
+    get(result_machine_->global(Global::P), p_, n);
+    get(result_machine_->global(Global::N), n_, n);
   } else if (cur_ != nullptr) {
     p_ = cur_->P;
     n_ = cur_->N;

@@ -31,11 +31,8 @@ struct GridGlobals {
   static GridGlobals harness_default(int usize, int vsize);
 };
 
-// The per-point globals of GridGlobals, which a grid's shaders may or may not read.
-enum class Global : uint8_t { P, N, Ng, dPdu, dPdv, dPdtime, I, Cs, Os, u, v, du, dv, s, t };
-inline constexpr int kGlobalCount = 15;
-// The RSL name of `g` ("dPdu", ...).
-const char* global_name(Global g);
+// The per-point globals of GridGlobals, which a grid's shaders may or may not read, are the
+// first kGlobalCount of Global (machine.h).
 
 // What the runs of one GridRunner left out because no shader needed it (render --stats).
 struct RunStats {
@@ -59,7 +56,9 @@ struct ShaderSet {
 
 class GridRunner final : public Environment {
  public:
-  GridRunner(const ShaderSet& shaders, int usize, int vsize);
+  // With a `cache`, the machines are taken from it and given back when the runner is
+  // destroyed (the cache must outlive the runner); results are the same either way.
+  GridRunner(const ShaderSet& shaders, int usize, int vsize, MachineCache* cache = nullptr);
   ~GridRunner() override;
 
   // Names of the globals the shaders read (P, N, s, ...): what the renderer must compute.
@@ -115,6 +114,7 @@ class GridRunner final : public Environment {
 
   ShaderSet set_;
   int usize_, vsize_;
+  MachineCache* cache_ = nullptr;
   bool needed_[kGlobalCount] = {};
   bool needed_after_displacement_[kGlobalCount] = {};  // by surface, atmosphere and lights
   RunStats stats_;

@@ -50,7 +50,7 @@ void Machine::ambient(builtins::CallContext& ctx, const builtins::Value& result)
   zero_result(ctx, result);
   if (opt_.environment == nullptr) return;
   scratch_f_.resize(static_cast<size_t>(npoints_) * 3);
-  if (!opt_.environment->ambient(global("P"), ctx.mask, scratch_f_.data())) return;
+  if (!opt_.environment->ambient(global(Global::P), ctx.mask, scratch_f_.data())) return;
   for (int i = 0; i < ctx.count; ++i) {
     if (!ctx.active(i)) continue;
     std::copy_n(scratch_f_.data() + 3 * i, 3, result.at(i));
@@ -63,7 +63,7 @@ void Machine::light_loop(builtins::CallContext& ctx, const builtins::Value& resu
   zero_result(ctx, result);
   Environment* env = opt_.environment;
   if (env == nullptr) return;
-  const builtins::Value position = global("P");
+  const builtins::Value position = global(Global::P);
   const int nlights = env->light_count();
   // Unit N and V once per point, not once per light.
   scratch_f_.resize(static_cast<size_t>(ctx.count) * 6);

@@ -29,7 +29,15 @@ constexpr HiddenGlobal kHidden[] = {
     {"Oi", Type::color, Detail::varying},
 };
 
+constexpr const char* kGlobalNames[kKnownGlobalCount] = {
+    "P", "N", "Ng", "dPdu", "dPdv",  "dPdtime", "I", "Cs", "Os", "u",  "v",  "du", "dv",
+    "s", "t", "E",  "time", "dtime", "ncomps",  "L", "Cl", "Ol", "Ps", "Ci", "Oi"};
+
 }  // namespace
+
+const char* global_name(Global g) {
+  return kGlobalNames[static_cast<int>(g)];
+}
 
 // ---------------------------------------------------------------------------------------------
 // Shader
@@ -46,6 +54,7 @@ Shader::Shader(std::shared_ptr<const ir::Program> program, base::Diagnostics& di
   for (const Step& s : init_) {
     if (s.builtin != nullptr && s.builtin->reads_grid) uses_grid_ = true;
   }
+  for (int g = 0; g < kKnownGlobalCount; ++g) reads_[g] = reads(kGlobalNames[g]);
 }
 
 bool Shader::reads(std::string_view name) const {
@@ -221,14 +230,10 @@ struct Machine::Frame {
 };
 
 Machine::Machine(std::shared_ptr<const Shader> shader, int usize, int vsize)
-    : shader_(std::move(shader)),
-      usize_(std::max(1, usize)),
-      vsize_(std::max(1, vsize)),
-      npoints_(usize_ * vsize_) {
+    : shader_(std::move(shader)) {
   const ir::Program& p = shader_->program();
-  // First pass: sizes; the hidden globals follow the program's symbols.
-  std::vector<TypeSpec> types;
-  for (const ir::Symbol& sym : p.symbols) types.push_back(sym.type);
+  // The hidden globals follow the program's symbols.
+  for (const ir::Symbol& sym : p.symbols) types_.push_back(sym.type);
   for (const ir::Symbol& sym : p.symbols) {
     if (sym.kind == ir::SymbolKind::global) {
       globals_.emplace_back(sym.name, static_cast<int>(&sym - p.symbols.data()));
@@ -236,11 +241,28 @@ Machine::Machine(std::shared_ptr<const Shader> shader, int usize, int vsize)
   }
   for (const HiddenGlobal& h : kHidden) {
     if (p.find_symbol(h.name) >= 0) continue;
-    globals_.emplace_back(h.name, static_cast<int>(types.size()));
-    types.push_back(TypeSpec{h.type, 0, h.detail});
+    globals_.emplace_back(h.name, static_cast<int>(types_.size()));
+    types_.push_back(TypeSpec{h.type, 0, h.detail});
   }
+  for (int g = 0; g < kKnownGlobalCount; ++g) {
+    known_[g] = -1;
+    for (const auto& [n, k] : globals_) {
+      if (n == kGlobalNames[g]) known_[g] = k;
+    }
+  }
+  layout(usize, vsize);
+}
+
+void Machine::resize(int usize, int vsize) {
+  layout(usize, vsize);
+}
+
+void Machine::layout(int usize, int vsize) {
+  usize_ = std::max(1, usize);
+  vsize_ = std::max(1, vsize);
+  npoints_ = usize_ * vsize_;
   size_t nf = 0, ns = 0;
-  for (const TypeSpec& t : types) {
+  for (const TypeSpec& t : types_) {
     const size_t per = t.is_varying() ? static_cast<size_t>(npoints_) : 1;
     if (t.type == Type::string) {
       ns += per * static_cast<size_t>(std::max(1, t.array_length));
@@ -248,13 +270,15 @@ Machine::Machine(std::shared_ptr<const Shader> shader, int usize, int vsize)
       nf += per * static_cast<size_t>(t.floats());
     }
   }
+  // assign() keeps the capacity: a machine reused for a grid no larger allocates nothing.
   floats_.assign(nf, 0.0f);
   strings_.assign(ns, std::string());
-  slots_.resize(types.size());
+  slots_.resize(types_.size());
   nf = ns = 0;
-  for (size_t k = 0; k < types.size(); ++k) {
-    const TypeSpec& t = types[k];
+  for (size_t k = 0; k < types_.size(); ++k) {
+    const TypeSpec& t = types_[k];
     Slot& sl = slots_[k];
+    sl = Slot{};
     sl.type = t;
     const size_t per = t.is_varying() ? static_cast<size_t>(npoints_) : 1;
     if (t.type == Type::string) {
@@ -270,13 +294,19 @@ Machine::Machine(std::shared_ptr<const Shader> shader, int usize, int vsize)
   }
   cur_.assign(npoints_, 1);
   lit_.assign(npoints_, 0);
+  for (std::vector<uint8_t>& m : pool_) m.assign(static_cast<size_t>(npoints_), 0);
   nactive_ = npoints_;
-  reset();
+  all_ = true;
+  // Everything is zero: only the constants and the ones remain to be set.
+  clean_ = false;
+  set_initial(false);
+  clean_ = true;
 }
 
 Machine::~Machine() = default;
 
 builtins::Value Machine::value(int index) {
+  clean_ = false;  // the caller may write through it
   const Slot& sl = slots_[index];
   builtins::Value v;
   v.f = sl.f;
@@ -299,12 +329,17 @@ builtins::Value Machine::named(std::string_view name) {
 }
 
 void Machine::reset() {
+  if (clean_) return;
+  set_initial(true);
+}
+
+void Machine::set_initial(bool zero) {
   const ir::Program& p = program();
   // Everything starts at zero, so no value of an earlier grid shows through (results must not
   // depend on the order grids are shaded in). Temporaries are written before they are read at
   // the same points, unless a derivative reads neighbours: only then are they cleared too.
   const bool clear_temps = shader_->uses_grid();
-  for (size_t k = 0; k < slots_.size(); ++k) {
+  for (size_t k = 0; zero && k < slots_.size(); ++k) {
     const Slot& sl = slots_[k];
     if (k < p.symbols.size()) {
       const ir::SymbolKind kind = p.symbols[k].kind;
@@ -333,7 +368,7 @@ void Machine::reset() {
       }
     }
   }
-  for (const char* one : {"Oi", "Ol"}) {
+  for (Global one : {Global::Oi, Global::Ol}) {
     builtins::Value v = global(one);
     if (v.f == nullptr) continue;
     const int copies = v.type.is_varying() ? npoints_ : 1;
@@ -343,6 +378,7 @@ void Machine::reset() {
     }
   }
   std::fill(lit_.begin(), lit_.end(), shader_->directional() ? 0 : 1);
+  clean_ = false;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -383,6 +419,7 @@ void Machine::report(const Step& s, base::Severity severity, std::string message
 
 void Machine::run_param_init(int param, const RunOptions& options) {
   opt_ = options;
+  clean_ = false;
   const ir::Parameter& prm = program().params[param];
   const std::vector<Step>& init = shader_->init();
   std::fill(cur_.begin(), cur_.end(), 1);
@@ -397,6 +434,7 @@ void Machine::run_param_init(int param, const RunOptions& options) {
 
 bool Machine::run(const RunOptions& options) {
   opt_ = options;
+  clean_ = false;
   failed_ = false;
   reported_.clear();
   std::fill(cur_.begin(), cur_.end(), 1);
@@ -672,7 +710,7 @@ bool Machine::next_light(Frame& f) {
   const int depth = static_cast<int>(&f - frames_.data());
   const std::vector<uint8_t>& entry = pool(depth, 0);
   const builtins::Value position = value(f.position);
-  const builtins::Value vL = global("L"), vCl = global("Cl"), vOl = global("Ol");
+  const builtins::Value vL = global(Global::L), vCl = global(Global::Cl), vOl = global(Global::Ol);
   const int count = env.light_count();
   while (++f.light < count) {
     if (!category_matches(f.category, env.light_category(f.light))) continue;
@@ -716,7 +754,7 @@ bool Machine::next_light(Frame& f) {
 }
 
 void Machine::do_illuminate(const Step& s, bool solar) {
-  const builtins::Value vL = global("L"), vPs = global("Ps"), vN = global("N");
+  const builtins::Value vL = global(Global::L), vPs = global(Global::Ps), vN = global(Global::N);
   const Slot* from = nullptr;
   const Slot* axis = nullptr;
   const Slot* angle = nullptr;
@@ -769,9 +807,9 @@ builtins::CallContext Machine::context(bool varying, int pc, const Step* s) {
   ctx.vsize = vsize_;
   ctx.centered_derivatives = opt_.centered_derivatives;
   ctx.flip_normals = opt_.flip_normals;
-  ctx.du = global("du");
-  ctx.dv = global("dv");
-  ctx.Ng = global("Ng");
+  ctx.du = global(Global::du);
+  ctx.dv = global(Global::dv);
+  ctx.Ng = global(Global::Ng);
   ctx.services = opt_.services;
   ctx.hooks = this;
   ctx.diagnostics = opt_.diagnostics;
@@ -818,6 +856,30 @@ void Machine::call_builtin(const Step& s, int) {
     return;
   }
   sig.kernel(ctx, a, static_cast<int>(n));
+}
+
+// ---------------------------------------------------------------------------------------------
+// MachineCache
+
+std::unique_ptr<Machine> MachineCache::take(const std::shared_ptr<const Shader>& shader, int usize,
+                                            int vsize) {
+  for (size_t k = kept_.size(); k-- > 0;) {
+    if (&kept_[k]->shader() != shader.get()) continue;
+    std::unique_ptr<Machine> m = std::move(kept_[k]);
+    kept_.erase(kept_.begin() + static_cast<ptrdiff_t>(k));
+    m->resize(usize, vsize);
+    return m;
+  }
+  return std::make_unique<Machine>(shader, usize, vsize);
+}
+
+void MachineCache::give(std::unique_ptr<Machine> m) {
+  if (m == nullptr) return;
+  // A grid's shaders come back together; a few dozen cover the shaders of many primitives
+  // without keeping a machine for every shader of a large scene.
+  constexpr size_t kKeep = 32;
+  if (kept_.size() >= kKeep) kept_.erase(kept_.begin());
+  kept_.push_back(std::move(m));
 }
 
 }  // namespace shading::vm

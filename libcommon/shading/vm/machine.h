@@ -24,6 +24,41 @@ namespace shading::vm {
 
 class Machine;
 struct Step;
+
+// The globals a machine (and the grid runner) reach by index instead of by name: first the
+// per-point globals of a grid (GridGlobals, P … t), then the uniform ones and those the
+// lighting code and the runner keep.
+enum class Global : uint8_t {
+  P,
+  N,
+  Ng,
+  dPdu,
+  dPdv,
+  dPdtime,
+  I,
+  Cs,
+  Os,
+  u,
+  v,
+  du,
+  dv,
+  s,
+  t,  // per point (kGlobalCount)
+  E,
+  time,
+  dtime,
+  ncomps,
+  L,
+  Cl,
+  Ol,
+  Ps,
+  Ci,
+  Oi
+};
+inline constexpr int kGlobalCount = 15;       // P … t
+inline constexpr int kKnownGlobalCount = 25;  // every Global
+// The RSL name of `g` ("dPdu", ...).
+const char* global_name(Global g);
 using StepFn = void (*)(Machine& m, const Step& s);
 
 // One decoded instruction.
@@ -59,6 +94,8 @@ class Shader {
   bool directional() const { return directional_; }
   // True when the symbol named `name` is read by the code (globals: Symbol::read).
   bool reads(std::string_view name) const;
+  // reads(global_name(g)), decided once.
+  bool reads(Global g) const { return reads_[static_cast<int>(g)]; }
   // True when the code calls a builtin that reads the grid (derivatives: du, dv, Ng needed).
   bool uses_grid() const { return uses_grid_; }
   // True when the body has solar() without arguments (L = -N of the surface point).
@@ -79,6 +116,7 @@ class Shader {
   bool uses_grid_ = false;
   bool solar_faces_surface_ = false;
   bool has_illuminate_ = false;
+  bool reads_[kKnownGlobalCount] = {};
 };
 
 // One evaluated light on a grid, as illuminance sees it.
@@ -147,12 +185,21 @@ class Machine final : public builtins::ShaderHooks {
   // for the globals every shader of its kind has (P, N, Ng, I, E, du, dv, L, Cl, Ol, Ps, Ci,
   // Oi). Value{} (null) when neither exists.
   builtins::Value global(std::string_view name);
+  // global(global_name(g)) without the name search.
+  builtins::Value global(Global g) {
+    const int k = known_[static_cast<int>(g)];
+    return k < 0 ? builtins::Value{} : value(k);
+  }
   // Storage of the symbol `name` (any kind), or Value{}.
   builtins::Value named(std::string_view name);
 
   // Resets symbols to their initial state: constants, zeroed variables, Ci = 0, Oi = 1,
   // Cl = 0, Ol = 1.
   void reset();
+  // Makes the storage usize × vsize points and resets it, every symbol zeroed (temporaries
+  // too), as a new Machine of that size: what an earlier grid left never shows through.
+  // Keeps the allocation when it is large enough.
+  void resize(int usize, int vsize);
   // Runs the parameter-default code (Program::init) for parameter `param` (index in params).
   void run_param_init(int param, const RunOptions& options);
   // Runs the body over all points. Returns false when a run-time error was reported.
@@ -209,6 +256,8 @@ class Machine final : public builtins::ShaderHooks {
 
  private:
   struct Frame;
+  void layout(int usize, int vsize);
+  void set_initial(bool zero);  // reset(); `zero` false when the storage is zero already
   void execute(const std::vector<Step>& code);
   void set_mask(const std::vector<uint8_t>& m);
   void recount();
@@ -229,6 +278,11 @@ class Machine final : public builtins::ShaderHooks {
   std::vector<std::string> strings_;
   std::vector<Slot> slots_;                           // program symbols, then hidden globals
   std::vector<std::pair<std::string, int>> globals_;  // global name -> slot
+  int known_[kKnownGlobalCount];                      // Global -> slot, -1 when absent
+  std::vector<TypeSpec> types_;                       // of every slot
+  // Everything is as layout() left it (zeroed, constants set): reset() has nothing to do.
+  // Cleared by running and by handing out storage (value(), global(), named()).
+  bool clean_ = false;
   std::vector<uint8_t> cur_;
   bool all_ = true;
   int nactive_ = 0;
@@ -242,6 +296,23 @@ class Machine final : public builtins::ShaderHooks {
   std::vector<float> scratch_f_;
   std::vector<std::string> scratch_s_;
   std::vector<const Step*> reported_;  // steps that already gave a run-time message
+};
+
+// Machines kept between grids so that a grid's shaders reuse the storage of earlier ones
+// instead of allocating their own (GridRunner takes and gives back). Used by one thread at a
+// time; a renderer keeps one per worker in use. A machine taken out is in the state of a new
+// one, so which machine a grid gets never changes its results.
+class MachineCache {
+ public:
+  // A machine for `shader` of usize × vsize points: a kept one resized (Machine::resize), or a
+  // new one.
+  std::unique_ptr<Machine> take(const std::shared_ptr<const Shader>& shader, int usize, int vsize);
+  // Keeps `m` for a later take (the oldest is dropped beyond a few dozen).
+  void give(std::unique_ptr<Machine> m);
+  size_t size() const { return kept_.size(); }
+
+ private:
+  std::vector<std::unique_ptr<Machine>> kept_;
 };
 
 }  // namespace shading::vm
