@@ -175,7 +175,8 @@ void put(builtins::Value v, const std::vector<float>& data, int per, int n) {
 void put_uniform(builtins::Value v, const float* data, int per, int n) {
   if (v.f == nullptr) return;
   const int copies = v.type.is_varying() ? n : 1;
-  for (int i = 0; i < copies; ++i) std::copy_n(data, std::min(per, v.type.floats()), v.at(i));
+  const int take = std::min(per, v.type.floats());
+  for (int i = 0; i < copies; ++i) std::copy_n(data, take, v.at(i));
 }
 
 void get(builtins::Value v, std::vector<float>& out, int n) {
@@ -359,8 +360,10 @@ const LightSample* GridRunner::evaluate(Light& l, const builtins::Value& positio
   }
   if (same) return &l.sample;
   std::vector<float>& pos = l.position;
-  pos.assign(static_cast<size_t>(n) * 3, 0.0f);
-  if (position.f != nullptr) {
+  pos.resize(static_cast<size_t>(n) * 3);
+  if (position.f == nullptr) {
+    std::fill(pos.begin(), pos.end(), 0.0f);
+  } else {
     if (position.stride == 3) {
       std::memcpy(pos.data(), position.f, sizeof(float) * 3 * static_cast<size_t>(n));
     } else {
@@ -398,6 +401,12 @@ const LightSample* GridRunner::evaluate(Light& l, const builtins::Value& positio
   if (l.sample.L != nullptr) {
     for (int i = 0; i < n; ++i) {
       const float* a = l.sample.L + 3 * i;
+      // A solar light's L is often the same at every point: the same bits give the same
+      // result, so copying the previous point's is exact.
+      if (i > 0 && std::memcmp(a, a - 3, sizeof(float) * 3) == 0) {
+        std::copy_n(l.unit.data() + 3 * (i - 1), 3, l.unit.data() + 3 * i);
+        continue;
+      }
       const float len = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
       const float k = len > 0.0f ? -1.0f / len : 0.0f;
       l.unit[3 * i] = a[0] * k;

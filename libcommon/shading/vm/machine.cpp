@@ -244,6 +244,24 @@ Machine::Machine(std::shared_ptr<const Shader> shader, int usize, int vsize)
     globals_.emplace_back(h.name, static_cast<int>(types_.size()));
     types_.push_back(TypeSpec{h.type, 0, h.detail});
   }
+  // Per-slot facts layout() and reset() use for every grid, found once.
+  const bool clear_temps = shader_->uses_grid();
+  for (size_t k = 0; k < types_.size(); ++k) {
+    const TypeSpec& t = types_[k];
+    per_point_.push_back(t.type == Type::string ? std::max(1, t.array_length) : t.floats());
+    bool clear = true;
+    if (k < p.symbols.size()) {
+      // Temporaries are written before they are read at the same points, unless a derivative
+      // reads neighbours: only then are they cleared too.
+      const ir::SymbolKind kind = p.symbols[k].kind;
+      if (kind == ir::SymbolKind::constant) {
+        clear = false;
+        constants_.push_back(static_cast<int>(k));
+      }
+      if (kind == ir::SymbolKind::temp && !clear_temps) clear = false;
+    }
+    cleared_.push_back(clear ? 1 : 0);
+  }
   for (int g = 0; g < kKnownGlobalCount; ++g) {
     known_[g] = -1;
     for (const auto& [n, k] : globals_) {
@@ -262,13 +280,9 @@ void Machine::layout(int usize, int vsize) {
   vsize_ = std::max(1, vsize);
   npoints_ = usize_ * vsize_;
   size_t nf = 0, ns = 0;
-  for (const TypeSpec& t : types_) {
-    const size_t per = t.is_varying() ? static_cast<size_t>(npoints_) : 1;
-    if (t.type == Type::string) {
-      ns += per * static_cast<size_t>(std::max(1, t.array_length));
-    } else {
-      nf += per * static_cast<size_t>(t.floats());
-    }
+  for (size_t k = 0; k < types_.size(); ++k) {
+    const size_t per = types_[k].is_varying() ? static_cast<size_t>(npoints_) : 1;
+    (types_[k].type == Type::string ? ns : nf) += per * static_cast<size_t>(per_point_[k]);
   }
   // assign() keeps the capacity: a machine reused for a grid no larger allocates nothing.
   floats_.assign(nf, 0.0f);
@@ -281,15 +295,15 @@ void Machine::layout(int usize, int vsize) {
     sl = Slot{};
     sl.type = t;
     const size_t per = t.is_varying() ? static_cast<size_t>(npoints_) : 1;
+    const int len = per_point_[k];
     if (t.type == Type::string) {
-      const int len = std::max(1, t.array_length);
       sl.s = strings_.data() + ns;
       sl.sstride = t.is_varying() ? len : 0;
       ns += per * static_cast<size_t>(len);
     } else {
       sl.f = floats_.data() + nf;
-      sl.stride = t.is_varying() ? t.floats() : 0;
-      nf += per * static_cast<size_t>(t.floats());
+      sl.stride = t.is_varying() ? len : 0;
+      nf += per * static_cast<size_t>(len);
     }
   }
   cur_.assign(npoints_, 1);
@@ -336,34 +350,27 @@ void Machine::reset() {
 void Machine::set_initial(bool zero) {
   const ir::Program& p = program();
   // Everything starts at zero, so no value of an earlier grid shows through (results must not
-  // depend on the order grids are shaded in). Temporaries are written before they are read at
-  // the same points, unless a derivative reads neighbours: only then are they cleared too.
-  const bool clear_temps = shader_->uses_grid();
+  // depend on the order grids are shaded in); cleared_ says which slots (see the constructor).
   for (size_t k = 0; zero && k < slots_.size(); ++k) {
+    if (!cleared_[k]) continue;
     const Slot& sl = slots_[k];
-    if (k < p.symbols.size()) {
-      const ir::SymbolKind kind = p.symbols[k].kind;
-      if (kind == ir::SymbolKind::constant) continue;
-      if (kind == ir::SymbolKind::temp && !clear_temps) continue;
-    }
-    const size_t per = sl.type.is_varying() ? static_cast<size_t>(npoints_) : 1;
+    const size_t len = (sl.type.is_varying() ? static_cast<size_t>(npoints_) : 1) *
+                       static_cast<size_t>(per_point_[k]);
     if (sl.type.type == Type::string) {
-      const size_t len = per * static_cast<size_t>(std::max(1, sl.type.array_length));
       for (size_t i = 0; i < len; ++i) sl.s[i].clear();
     } else {
-      std::fill_n(sl.f, per * static_cast<size_t>(sl.type.floats()), 0.0f);
+      std::fill_n(sl.f, len, 0.0f);
     }
   }
-  for (size_t k = 0; k < p.symbols.size(); ++k) {
+  for (int k : constants_) {
     const ir::Symbol& sym = p.symbols[k];
-    if (sym.kind != ir::SymbolKind::constant) continue;
     const Slot& sl = slots_[k];
     const int copies = sym.type.is_varying() ? npoints_ : 1;
     for (int i = 0; i < copies; ++i) {
       if (sym.type.type == Type::string) {
         for (size_t c = 0; c < sym.strings.size(); ++c) sl.s[i * sl.sstride + c] = sym.strings[c];
       } else {
-        const size_t n = std::min(sym.floats.size(), static_cast<size_t>(sym.type.floats()));
+        const size_t n = std::min(sym.floats.size(), static_cast<size_t>(per_point_[k]));
         std::copy_n(sym.floats.begin(), n, sl.f + static_cast<ptrdiff_t>(i) * sl.stride);
       }
     }

@@ -280,6 +280,9 @@ class Machine final : public builtins::ShaderHooks {
   std::vector<std::pair<std::string, int>> globals_;  // global name -> slot
   int known_[kKnownGlobalCount];                      // Global -> slot, -1 when absent
   std::vector<TypeSpec> types_;                       // of every slot
+  std::vector<int> per_point_;                        // floats (strings) per point of every slot
+  std::vector<uint8_t> cleared_;                      // reset() zeroes the slot
+  std::vector<int> constants_;                        // the slots of the program's constants
   // Everything is as layout() left it (zeroed, constants set): reset() has nothing to do.
   // Cleared by running and by handing out storage (value(), global(), named()).
   bool clean_ = false;
