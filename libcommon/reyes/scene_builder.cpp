@@ -626,7 +626,8 @@ void SceneBuilder::Impl::render_world() {
     runner.run(gl, ro);
     globals_skipped += runner.stats().globals_skipped;
 
-    const std::vector<float>& P = runner.P();
+    // P as the shaders left it: the diced P itself when none of them moves it.
+    const std::vector<float>& P = ish.fixed_p ? gl.P : runner.P();
     const std::vector<float>& ci = runner.Ci();
     const std::vector<float>& oi = runner.Oi();
     for (size_t i = 0; i < n; ++i) {
