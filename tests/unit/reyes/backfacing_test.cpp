@@ -90,6 +90,9 @@ class BackfacingRender : public ::testing::Test {
     const std::string out = (dir_ / (name + ".exr")).string();
     std::string rib = "Option \"searchpath\" \"shader\" [\"" + dir_.string() + ":&\"]\n";
     rib += "Display \"" + out + "\" \"file\" \"rgba\"\nQuantize \"rgba\" 0 0 0 0\n";
+    // No occlusion culling (it needs zthreshold 1): which pieces are diced then never depends
+    // on the grids dropped, so the counts below are exact identities.
+    rib += "Option \"limits\" \"zthreshold\" [0.5 0.5 0.5]\n";
     rib +=
         "Format 320 240 1\nPixelSamples 2 2\nShadingRate 1\nProjection \"perspective\" \"fov\" 40\n"
         "Translate 0 0 8\nWorldBegin\n";
@@ -129,6 +132,7 @@ TEST_F(BackfacingRender, DroppedGridsLeaveThePixelsAlone) {
   EXPECT_GE(4 * culled.stats.backfacing_points,
             culled.stats.shaded_points + culled.stats.backfacing_points);
   // Same dicing: every vertex is either shaded or dropped.
+  EXPECT_EQ(culled.stats.occlusion_tests + all.stats.occlusion_tests, 0u);
   EXPECT_EQ(culled.stats.grids, all.stats.grids);
   EXPECT_EQ(culled.stats.shaded_points + culled.stats.backfacing_points, all.stats.shaded_points);
   // Same samples hit, same pixels, bit for bit.
