@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <set>
 #include <thread>
 
@@ -149,6 +150,43 @@ class GridServices final : public shading::Services {
   const shading::Services& base_;
   std::string& printed_;
 };
+
+// The machine caches of the shading calls in flight: a call borrows one (CacheLoan) and gives
+// it back, so there are never more than the calls running at once (the pipeline's workers).
+struct CachePool {
+  std::mutex mutex;
+  std::vector<std::unique_ptr<shading::vm::MachineCache>> free;
+};
+
+struct CacheLoan {
+  explicit CacheLoan(CachePool& p) : pool(p) {
+    {
+      std::lock_guard<std::mutex> lock(pool.mutex);
+      if (!pool.free.empty()) {
+        cache = std::move(pool.free.back());
+        pool.free.pop_back();
+      }
+    }
+    if (!cache) cache = std::make_unique<shading::vm::MachineCache>();
+  }
+  ~CacheLoan() {
+    std::lock_guard<std::mutex> lock(pool.mutex);
+    pool.free.push_back(std::move(cache));
+  }
+  CacheLoan(const CacheLoan&) = delete;
+  CacheLoan& operator=(const CacheLoan&) = delete;
+
+  CachePool& pool;
+  std::unique_ptr<shading::vm::MachineCache> cache;
+};
+
+// Whether the shader of `inst` assigns P (for a surface: the grid then moves).
+bool writes_p(const shading::vm::Instance* inst) {
+  if (inst == nullptr) return false;
+  const shading::ir::Program& p = inst->program();
+  const int k = p.find_symbol("P");
+  return k >= 0 && p.symbols[k].kind == shading::ir::SymbolKind::global && p.symbols[k].written;
+}
 
 }  // namespace
 
@@ -439,6 +477,10 @@ void SceneBuilder::Impl::render_world() {
   struct ItemShading {
     shading::vm::ShaderSet set;
     std::unique_ptr<RenderServices> services;
+    // The hider drops this item's micropolygons that face away (Sides 1, culling on).
+    FaceCull cull = FaceCull::none;
+    // Its grids' raster positions are known before shading: no shader moves P.
+    bool fixed_p = false;
   };
   std::vector<ItemShading> shading_of(items.size());
   std::vector<PipelineItem> work(items.size());
@@ -464,6 +506,14 @@ void SceneBuilder::Impl::render_world() {
     shading_of[k].services = std::make_unique<RenderServices>(
         scene, a, item.object_to_camera,
         a.surface ? std::optional(a.surface->shader_to_camera) : std::nullopt);
+    if (a.sides == 1 && a.cull_backfacing) {
+      // Facing away: dPdu × dPdv (or its negation when Ng is flipped) points away from the
+      // eye, which with raster y down is a negative shoelace area (see reyes/grid.h); the
+      // flip is the grid's, so only whether to cull is fixed here.
+      shading_of[k].cull = FaceCull::negative_area;
+    }
+    // A displacement moves P; a surface may assign it (the result is its P, grid_runner.h).
+    shading_of[k].fixed_p = set.displacement == nullptr && !writes_p(set.surface);
     work[k].primitive = item.primitive.get();
     work[k].dice = dice;
     work[k].dice.shading_rate = a.shading_rate;
@@ -471,45 +521,86 @@ void SceneBuilder::Impl::render_world() {
     work[k].loc = item.loc;
   }
 
+  // Machine caches for the shading calls, one per call running at a time.
+  CachePool caches;
   // Called from the pipeline's worker threads: reads the shared objects above only (the map
   // system is thread-safe), and sends messages and printf text to the grid's own output.
   // Per-point globals no shader of a grid reads, and so never filled (summed over threads).
   std::atomic<uint64_t> globals_skipped{0};
+  // Grids dropped before shading because every micropolygon faces away, and their vertices.
+  std::atomic<uint64_t> backfacing_grids{0}, backfacing_points{0};
   const ShadeGrid shade = [&](uint32_t k, uint64_t seed, geom::Grid&& g,
                               const geom::Decision& decision, base::Diagnostics& grid_diag,
                               GridOutput& out) -> std::optional<ShadedGrid> {
     const state::Attributes& a = *items[k].attributes;
+    const ItemShading& ish = shading_of[k];
+    FaceCull cull = ish.cull;
+    if (cull != FaceCull::none && g.flip_orientation) cull = FaceCull::positive_area;
+    // When no shader moves P, the raster positions are those of the diced P (bit for bit the
+    // ones computed after shading): a grid the hider would drop entirely is not shaded, as
+    // PRMan does for back-facing grids (its printf text and messages are not produced).
+    // Behind the eye, projections are not usable: such grids are always shaded.
+    ShadedGrid sg = ShadedGrid::sized(g.usize, g.vsize);
+    const bool projected = cull != FaceCull::none && ish.fixed_p && !decision.crosses_near;
+    if (projected) {
+      for (size_t i = 0; i < g.size(); ++i) {
+        Imath::V3f pr;
+        camera_to_raster.multVecMatrix(g.P[i], pr);
+        sg.p[3 * i] = pr.x;
+        sg.p[3 * i + 1] = pr.y;
+        sg.p[3 * i + 2] = g.P[i].z;
+      }
+      if (every_micropolygon_faces_away(sg.p.data(), 3, g.usize, g.vsize, cull)) {
+        ++backfacing_grids;
+        backfacing_points += g.size();
+        return std::nullopt;
+      }
+    }
+    // The machines come from a cache this call has to itself (given back on return, also by
+    // an exception): no per-grid allocation of shader storage. Declared before the runner,
+    // which gives its machines back to it when destroyed.
+    CacheLoan loan(caches);
+    shading::vm::GridRunner runner(ish.set, g.usize, g.vsize, loan.cache.get());
+    using shading::vm::Global;
     shading::vm::GridGlobals gl;
     gl.usize = g.usize;
     gl.vsize = g.vsize;
     const size_t n = g.size();
+    // Globals no shader of the grid reads stay empty (GridRunner::needs).
     flatten(g.P, gl.P);
-    flatten(g.N, gl.N);
-    flatten(g.Ng, gl.Ng);
-    flatten(g.dPdu, gl.dPdu);
-    flatten(g.dPdv, gl.dPdv);
+    if (runner.needs(Global::N)) flatten(g.N, gl.N);
+    if (runner.needs(Global::Ng)) flatten(g.Ng, gl.Ng);
+    if (runner.needs(Global::dPdu)) flatten(g.dPdu, gl.dPdu);
+    if (runner.needs(Global::dPdv)) flatten(g.dPdv, gl.dPdv);
     gl.u = std::move(g.u);
     gl.v = std::move(g.v);
     gl.du = std::move(g.du);
     gl.dv = std::move(g.dv);
     gl.s = std::move(g.s);
     gl.t = std::move(g.t);
-    gl.I.resize(3 * n);
-    for (size_t i = 0; i < n; ++i) {
-      // Orthographic: rays run along the view axis (shading.md 6.2).
-      gl.I[3 * i] = perspective ? g.P[i].x : 0;
-      gl.I[3 * i + 1] = perspective ? g.P[i].y : 0;
-      gl.I[3 * i + 2] = g.P[i].z;
-    }
-    gl.Cs.resize(3 * n);
-    gl.Os.resize(3 * n);
-    const geom::GridVar* cs = g.find("Cs");
-    const geom::GridVar* os = g.find("Os");
-    for (size_t i = 0; i < n; ++i)
-      for (int c = 0; c < 3; ++c) {
-        gl.Cs[3 * i + c] = cs ? cs->at(i)[c] : a.color[c];
-        gl.Os[3 * i + c] = os ? os->at(i)[c] : a.opacity[c];
+    if (runner.needs(Global::I)) {
+      gl.I.resize(3 * n);
+      for (size_t i = 0; i < n; ++i) {
+        // Orthographic: rays run along the view axis (shading.md 6.2).
+        gl.I[3 * i] = perspective ? g.P[i].x : 0;
+        gl.I[3 * i + 1] = perspective ? g.P[i].y : 0;
+        gl.I[3 * i + 2] = g.P[i].z;
       }
+    }
+    auto colour = [&](Global which, const char* name, const std::array<float, 3>& constant,
+                      std::vector<float>& dst) {
+      if (!runner.needs(which)) return;
+      dst.resize(3 * n);
+      if (const geom::GridVar* var = g.find(name)) {
+        for (size_t i = 0; i < n; ++i)
+          for (int c = 0; c < 3; ++c) dst[3 * i + c] = var->at(i)[c];
+      } else {
+        for (size_t i = 0; i < n; ++i)
+          for (int c = 0; c < 3; ++c) dst[3 * i + c] = constant[c];
+      }
+    };
+    colour(Global::Cs, "Cs", a.color, gl.Cs);
+    colour(Global::Os, "Os", a.opacity, gl.Os);
     for (const geom::GridVar& v : g.vars) {
       shading::vm::PrimVar pv;
       pv.name = v.name;
@@ -525,7 +616,6 @@ void SceneBuilder::Impl::render_world() {
       gl.primvars.push_back(std::move(pv));
     }
     GridServices services(*shading_of[k].services, out.printed);
-    shading::vm::GridRunner runner(shading_of[k].set, g.usize, g.vsize);
     shading::vm::RunOptions ro;
     ro.services = &services;
     ro.diagnostics = &grid_diag;
@@ -536,13 +626,15 @@ void SceneBuilder::Impl::render_world() {
     runner.run(gl, ro);
     globals_skipped += runner.stats().globals_skipped;
 
-    ShadedGrid sg = ShadedGrid::sized(g.usize, g.vsize);
-    const std::vector<float>& P = runner.P();
+    // P as the shaders left it: the diced P itself when none of them moves it.
+    const std::vector<float>& P = ish.fixed_p ? gl.P : runner.P();
     const std::vector<float>& ci = runner.Ci();
     const std::vector<float>& oi = runner.Oi();
     for (size_t i = 0; i < n; ++i) {
       Imath::V3f pc(P[3 * i], P[3 * i + 1], P[3 * i + 2]), pr;
-      if (decision.crosses_near && pc.z < opt.near_clip) {
+      if (projected) {
+        // Already there (P did not move).
+      } else if (decision.crosses_near && pc.z < opt.near_clip) {
         // Behind the eye: no usable projection; the hider drops non-finite vertices.
         const float nan = std::numeric_limits<float>::quiet_NaN();
         sg.p[3 * i] = sg.p[3 * i + 1] = nan;
@@ -560,10 +652,7 @@ void SceneBuilder::Impl::render_world() {
     sg.matte = a.matte;
     sg.interpolation =
         a.smooth_shading ? ShadingInterpolation::smooth : ShadingInterpolation::constant;
-    // Facing away: dPdu × dPdv (or its negation when Ng is flipped) points away from the
-    // eye, which with raster y down is a negative shoelace area (see reyes/grid.h).
-    if (a.sides == 1 && a.cull_backfacing)
-      sg.cull = g.flip_orientation ? FaceCull::positive_area : FaceCull::negative_area;
+    sg.cull = cull;
     return sg;
   };
 
@@ -622,7 +711,10 @@ void SceneBuilder::Impl::render_world() {
   stats.seconds_occlusion = pstats.occlusion_seconds;
   stats.seconds_hide = renderer.stats().hide_seconds + renderer.stats().filter_seconds;
   stats.sample_hits = renderer.stats().hider.sample_hits;
-  stats.shaded_points = pstats.shaded_points;
+  // The pipeline counts every diced vertex as shaded; back-facing grids were not.
+  stats.shaded_points = pstats.shaded_points - backfacing_points.load();
+  stats.backfacing_grids = backfacing_grids.load();
+  stats.backfacing_points = backfacing_points.load();
   stats.shading_globals_skipped = globals_skipped.load();
 
   const auto out_start = Clock::now();
