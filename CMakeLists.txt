@@ -23,6 +23,40 @@ if(RIBKIT_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Instruction set (README, "Build"): RIBKIT_ARCH is passed as -march=RIBKIT_ARCH; "" is the
+# portable baseline (SSE2 on x86-64). The default is x86-64-v3 (AVX2, FMA, BMI2) when the
+# compiler takes it and the building machine runs it. -ffp-contract=off forbids fusing a·b + c
+# into one FMA, so every choice gives bit-identical images.
+include(CheckCXXCompilerFlag)
+if(NOT DEFINED RIBKIT_ARCH)
+  set(ribkit_arch_default "")
+  check_cxx_compiler_flag(-march=x86-64-v3 RIBKIT_COMPILER_HAS_X86_64_V3)
+  if(RIBKIT_COMPILER_HAS_X86_64_V3 AND NOT CMAKE_CROSSCOMPILING)
+    include(CheckCXXSourceRuns)
+    check_cxx_source_runs([[
+      int main() {
+        __builtin_cpu_init();
+        return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
+                       __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("popcnt")
+                   ? 0
+                   : 1;
+      }]] RIBKIT_CPU_RUNS_X86_64_V3)
+    if(RIBKIT_CPU_RUNS_X86_64_V3)
+      set(ribkit_arch_default x86-64-v3)
+    endif()
+  endif()
+  set(RIBKIT_ARCH "${ribkit_arch_default}" CACHE STRING
+      "-march value (x86-64-v3, native, ...); empty for the portable baseline")
+endif()
+if(NOT RIBKIT_ARCH STREQUAL "")
+  string(APPEND CMAKE_CXX_FLAGS " -march=${RIBKIT_ARCH}")
+endif()
+check_cxx_compiler_flag(-ffp-contract=off RIBKIT_COMPILER_HAS_FP_CONTRACT)
+if(RIBKIT_COMPILER_HAS_FP_CONTRACT)
+  string(APPEND CMAKE_CXX_FLAGS " -ffp-contract=off")
+endif()
+message(STATUS "ribkit: RIBKIT_ARCH=\"${RIBKIT_ARCH}\", CMAKE_CXX_FLAGS=\"${CMAKE_CXX_FLAGS}\"")
+
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(ribkit)
