@@ -6,6 +6,11 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <limits>
+
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
 
 namespace reyes {
 
@@ -135,7 +140,7 @@ constexpr uint8_t not_finite = 16;  // x, y or z is infinite or NaN
 
 // The number of bits set in a 4-bit mask (a table in one constant: no popcount instruction on
 // baseline x86-64).
-inline unsigned popcount4(unsigned bits) {
+[[maybe_unused]] inline unsigned popcount4(unsigned bits) {
   return static_cast<unsigned>((0x4332322132212110ULL >> (4 * bits)) & 0xF);
 }
 
@@ -155,12 +160,8 @@ inline void store4(float* p, f4 v) {
 inline f4 splat(float x) {
   return f4{x, x, x, x};
 }
-inline i4 splat_mask(bool b) {
-  const int32_t m = b ? -1 : 0;
-  return i4{m, m, m, m};
-}
 // Bit l set when lane l of m is set.
-inline unsigned mask_bits(i4 m) {
+[[maybe_unused]] inline unsigned mask_bits(i4 m) {
 #if defined(__SSE2__)
   return static_cast<unsigned>(__builtin_ia32_movmskps(reinterpret_cast<f4>(m)));
 #else
@@ -174,16 +175,77 @@ inline unsigned mask_bits(i4 m) {
 constexpr i4 lanes_below[5] = {
     {0, 0, 0, 0}, {-1, 0, 0, 0}, {-1, -1, 0, 0}, {-1, -1, -1, 0}, {-1, -1, -1, -1}};
 
-// An Edge broadcast to four lanes.
-struct Edge4 {
-  f4 a;
-  f4 b;
-  f4 c;
-  i4 owns;
-  explicit Edge4(const Edge& e)
-      : a(splat(e.a)), b(splat(e.b)), c(splat(e.c)), owns(splat_mask(e.owns_ties)) {}
-  f4 at(f4 x, f4 y) const { return a * x + b * y + c; }
-  i4 inside(f4 e) const { return (e > 0) | ((e == 0) & owns); }
+// The fast path's vectors: one or two quarters of four lanes, each quarter four consecutive
+// sample columns of one row, so that with AVX2 a micropolygon two rows high is tested in one
+// instruction per step where SSE needs two. Lane by lane the same IEEE operations as the
+// scalar code, hence the same bits whatever the width.
+#if defined(__AVX2__)
+constexpr int vector_lanes = 8;
+#else
+constexpr int vector_lanes = 4;
+#endif
+constexpr int quarters = vector_lanes / 4;
+using fv = float __attribute__((vector_size(4 * vector_lanes)));
+using iv = int32_t __attribute__((vector_size(4 * vector_lanes)));
+
+inline fv splat_v(float x) {
+#if defined(__AVX2__)
+  return fv{x, x, x, x, x, x, x, x};
+#else
+  return splat(x);
+#endif
+}
+// Quarter q of the result is p[k[q]] … p[k[q] + 3].
+inline fv load_quarters(const float* p, const size_t (&k)[quarters]) {
+#if defined(__AVX2__)
+  return reinterpret_cast<fv>(_mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(p + k[0])),
+                                                   _mm_loadu_ps(p + k[1]), 1));
+#else
+  return load4(p + k[0]);
+#endif
+}
+inline unsigned mask_bits_v(iv m) {
+#if defined(__AVX2__)
+  return static_cast<unsigned>(_mm256_movemask_ps(reinterpret_cast<__m256>(m)));
+#else
+  return mask_bits(m);
+#endif
+}
+inline unsigned popcount_v(unsigned bits) {
+#if defined(__POPCNT__)
+  return static_cast<unsigned>(__builtin_popcount(bits));
+#else
+  unsigned n = 0;
+  for (int q = 0; q < quarters; ++q) n += popcount4((bits >> (4 * q)) & 15);
+  return n;
+#endif
+}
+// The lanes of quarters holding n[q] columns (0 … 4).
+inline iv quarter_lanes(const int (&n)[quarters]) {
+#if defined(__AVX2__)
+  return reinterpret_cast<iv>(
+      _mm256_insertf128_si256(_mm256_castsi128_si256(reinterpret_cast<__m128i>(lanes_below[n[0]])),
+                              reinterpret_cast<__m128i>(lanes_below[n[1]]), 1));
+#else
+  return lanes_below[n[0]];
+#endif
+}
+
+// An Edge broadcast to every lane. e > 0, or e == 0 for an edge owning its ties, is one
+// comparison against a threshold: no float lies strictly between −denorm_min and 0, so
+// e > −denorm_min is e ≥ 0 (with the default floating-point environment: no denormals-are-zero).
+struct EdgeV {
+  fv a;
+  fv b;
+  fv c;
+  fv threshold;
+  explicit EdgeV(const Edge& e)
+      : a(splat_v(e.a)),
+        b(splat_v(e.b)),
+        c(splat_v(e.c)),
+        threshold(splat_v(e.owns_ties ? -std::numeric_limits<float>::denorm_min() : 0.0f)) {}
+  fv at(fv x, fv y) const { return a * x + b * y + c; }
+  iv inside(fv e) const { return e > threshold; }
 };
 
 }  // namespace
@@ -382,7 +444,8 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
   const float* gp = grid.p.data();
 
   // Once per vertex rather than once per micropolygon corner: the depth to interpolate (1/z,
-  // not z, is affine in raster space under perspective) and the side codes.
+  // not z, is affine in raster space under perspective) and the side codes, four vertices at a
+  // time.
   const size_t nverts = grid.vertex_count();
   vertex_z_.resize(nverts);
   vertex_code_.resize(nverts);
@@ -391,25 +454,34 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
   const float y0f = static_cast<float>(region_.y0);
   const float y1f = static_cast<float>(region_.y1);
   float* vzw = vertex_z_.data();
-  if (perspective) {
-    // Four divisions in one instruction (each lane exactly the scalar 1 / z).
+  uint8_t* vcw = vertex_code_.data();
+  {
+    const f4 one = splat(1);
+    const f4 zero = splat(0);
     size_t v = 0;
     for (; v + 4 <= nverts; v += 4) {
-      const f4 z4 = {gp[3 * v + 2], gp[3 * v + 5], gp[3 * v + 8], gp[3 * v + 11]};
-      store4(vzw + v, splat(1) / z4);
+      const float* q = gp + 3 * v;
+      const f4 x = {q[0], q[3], q[6], q[9]};
+      const f4 y = {q[1], q[4], q[7], q[10]};
+      const f4 z = {q[2], q[5], q[8], q[11]};
+      store4(vzw + v, perspective ? one / z : z);
+      // x·0 is 0 for a finite x and NaN otherwise: the sum is 0 when all three are finite.
+      const i4 finite = (x * zero + y * zero + z * zero) == zero;
+      const i4 c = ((x < splat(x0f)) & left_of) | ((x >= splat(x1f)) & right_of) |
+                   ((y < splat(y0f)) & above) | ((y >= splat(y1f)) & below) |
+                   (~finite & not_finite);
+      for (int l = 0; l < 4; ++l) vcw[v + static_cast<size_t>(l)] = static_cast<uint8_t>(c[l]);
     }
-    for (; v < nverts; ++v) vzw[v] = 1 / gp[3 * v + 2];
-  } else {
-    for (size_t v = 0; v < nverts; ++v) vzw[v] = gp[3 * v + 2];
-  }
-  for (size_t v = 0; v < nverts; ++v) {
-    const float x = gp[3 * v];
-    const float y = gp[3 * v + 1];
-    const float z = gp[3 * v + 2];
-    const bool finite = std::isfinite(x) && std::isfinite(y) && std::isfinite(z);
-    vertex_code_[v] = static_cast<uint8_t>((x < x0f ? left_of : 0) | (x >= x1f ? right_of : 0) |
-                                           (y < y0f ? above : 0) | (y >= y1f ? below : 0) |
-                                           (finite ? 0 : not_finite));
+    for (; v < nverts; ++v) {
+      const float x = gp[3 * v];
+      const float y = gp[3 * v + 1];
+      const float z = gp[3 * v + 2];
+      vzw[v] = perspective ? 1 / z : z;
+      const bool finite = std::isfinite(x) && std::isfinite(y) && std::isfinite(z);
+      vcw[v] = static_cast<uint8_t>((x < x0f ? left_of : 0) | (x >= x1f ? right_of : 0) |
+                                    (y < y0f ? above : 0) | (y >= y1f ? below : 0) |
+                                    (finite ? 0 : not_finite));
+    }
   }
   const float* vz = vertex_z_.data();
   const uint8_t* code = vertex_code_.data();
@@ -573,88 +645,115 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
       if (settings_.fast_paths && valid1 && valid2 && (area1 > 0) == (area2 > 0)) {
         // Both triangles valid and of one orientation: they lie on opposite sides of the
         // diagonal, where their edges are exact negatives with complementary tie ownership,
-        // so its sign alone says which triangle can hold a sample. Four candidates at a time.
+        // so its sign alone says which triangle can hold a sample. The candidates go by
+        // quarters (four columns of one row, from sx0), `quarters` of them per step.
         const float orient = area1 > 0 ? 1.0f : -1.0f;
-        const Edge4 diag(directed(l02, true, p[2], p[0], orient));  // t1's edge 1
-        const Edge4 e01(directed(l01, false, p[0], p[1], orient));  // t1's edge 2
-        const Edge4 e12(directed(l12, false, p[1], p[2], orient));  // t1's edge 0
-        const Edge4 e23(directed(l23, false, p[2], p[3], orient));  // t2's edge 0
-        const Edge4 e30(directed(l30, false, p[3], p[0], orient));  // t2's edge 1
-        const f4 inv1 = splat(1 / std::fabs(area1));
-        const f4 inv2 = splat(1 / std::fabs(area2));
-        const f4 za = splat(z[0]);
-        const f4 zb1 = splat(z[1]);
-        const f4 zc1 = splat(z[2]);
-        const f4 zb2 = splat(z[2]);
-        const f4 zc2 = splat(z[3]);
-        const f4 one = splat(1);
-        const f4 fminx = splat(minx);
-        const f4 fmaxx = splat(maxx);
-        const f4 fminy = splat(miny);
-        const f4 fmaxy = splat(maxy);
+        const EdgeV diag(directed(l02, true, p[2], p[0], orient));  // t1's edge 1
+        const EdgeV e01(directed(l01, false, p[0], p[1], orient));  // t1's edge 2
+        const EdgeV e12(directed(l12, false, p[1], p[2], orient));  // t1's edge 0
+        const EdgeV e23(directed(l23, false, p[2], p[3], orient));  // t2's edge 0
+        const EdgeV e30(directed(l30, false, p[3], p[0], orient));  // t2's edge 1
+        const fv inv1 = splat_v(1 / std::fabs(area1));
+        const fv inv2 = splat_v(1 / std::fabs(area2));
+        const fv za = splat_v(z[0]);
+        const fv zb1 = splat_v(z[1]);
+        const fv zc1 = splat_v(z[2]);
+        const fv zb2 = splat_v(z[2]);
+        const fv zc2 = splat_v(z[3]);
+        const fv one = splat_v(1);
+        const fv fminx = splat_v(minx);
+        const fv fmaxx = splat_v(maxx);
+        const fv fminy = splat_v(miny);
+        const fv fmaxy = splat_v(maxy);
         // Opaque and constant: every visible sample gets the same record but for its depth.
         const bool opaque = !Smooth && !Aovs && oc[0] >= 1 && oc[1] >= 1 && oc[2] >= 1;
         const float alpha = grid.matte ? 0.0f : 1.0f;
-        const f4 head = grid.matte ? f4{0, 0, 0, 0} : f4{cc[0], cc[1], cc[2], 1};
-        const f4 tail = {alpha, alpha, 0, 0};
-        for (int ky = sy0; ky <= sy1; ++ky) {
-          const size_t row = static_cast<size_t>(ky) * sub_w;
-          for (int kx = sx0; kx <= sx1; kx += 4) {
-            const size_t k = row + static_cast<size_t>(kx);
-            const f4 x = load4(sample_x + k);
-            const f4 y = load4(sample_y + k);
-            i4 m = lanes_below[std::min(sx1 - kx + 1, 4)] & (x >= fminx) & (x <= fmaxx) &
-                   (y >= fminy) & (y <= fmaxy);
-            if (mask_bits(m) == 0) continue;
-            const f4 d = diag.at(x, y);
-            const i4 side = diag.inside(d);  // t1's side
-            const f4 v01 = e01.at(x, y);
-            const f4 v12 = e12.at(x, y);
-            const f4 v23 = e23.at(x, y);
-            const f4 v30 = e30.at(x, y);
-            m &= (side & e01.inside(v01) & e12.inside(v12)) |
-                 (~side & e23.inside(v23) & e30.inside(v30));
-            if (mask_bits(m) == 0) continue;
-            const f4 w0 = side ? v12 * inv1 : v23 * inv2;
-            const f4 w1 = side ? d * inv1 : v30 * inv2;
-            f4 sz = w0 * za + w1 * (side ? zb1 : zb2) + (one - w0 - w1) * (side ? zc1 : zc2);
-            if (perspective) sz = one / sz;
-            m &= (sz >= near_clip) & (sz <= far_clip);
-            hits += popcount4(mask_bits(m));
-            // Behind (or level with) the nearest opaque fragment: hidden, whatever its
-            // colour. The earlier fragment wins a tie.
-            const f4 dv = load4(depth + k);
-            m &= sz < dv;
-            unsigned bits = mask_bits(m);
-            if (bits == 0) continue;
-            float zl[4];
-            std::memcpy(zl, &sz, sizeof zl);
-            const size_t* co = col_out + kx;
-            float* out_row = resolved_.data() + row_out[ky];
-            if (opaque) {
-              store4(depth + k, m ? sz : dv);
-              do {
-                const int l = std::countr_zero(bits);
-                bits &= bits - 1;
-                float* r = out_row + co[l];
-                std::memcpy(r, &head, sizeof head);
-                std::memcpy(r + 4, &tail, sizeof tail);
-                r[sample_layout::depth] = zl[l];
-              } while (bits != 0);
-              continue;
+        const float record[8] = {grid.matte ? 0.0f : cc[0],
+                                 grid.matte ? 0.0f : cc[1],
+                                 grid.matte ? 0.0f : cc[2],
+                                 alpha,
+                                 alpha,
+                                 alpha,
+                                 0,
+                                 0};
+        static_assert(sample_layout::color == 0 && sample_layout::opacity == 3 &&
+                      sample_layout::depth == 6 && sample_layout::aovs == 8);
+        int ky = sy0;
+        int kx = sx0;
+        while (ky <= sy1) {
+          // The next quarters in row order (the first exists: ky <= sy1); a missing one
+          // repeats the first with no lanes.
+          int qy[quarters];
+          int qx[quarters];
+          int qn[quarters];
+          size_t qk[quarters];
+          for (int q = 0; q < quarters; ++q) {
+            const bool present = q == 0 || ky <= sy1;
+            qy[q] = present ? ky : qy[0];
+            qx[q] = present ? kx : qx[0];
+            qn[q] = present ? std::min(sx1 - kx + 1, 4) : 0;
+            qk[q] = static_cast<size_t>(qy[q]) * sub_w + static_cast<size_t>(qx[q]);
+            if (present) {
+              kx += 4;
+              if (kx > sx1) {
+                kx = sx0;
+                ++ky;
+              }
             }
-            float w0l[4];
-            float w1l[4];
-            std::memcpy(w0l, &w0, sizeof w0l);
-            std::memcpy(w1l, &w1, sizeof w1l);
-            const unsigned first = mask_bits(side);
+          }
+          const fv x = load_quarters(sample_x, qk);
+          const fv y = load_quarters(sample_y, qk);
+          iv m = quarter_lanes(qn) & (x >= fminx) & (x <= fmaxx) & (y >= fminy) & (y <= fmaxy);
+          if (mask_bits_v(m) == 0) continue;
+          const fv d = diag.at(x, y);
+          const iv side = diag.inside(d);  // t1's side
+          const fv v01 = e01.at(x, y);
+          const fv v12 = e12.at(x, y);
+          const fv v23 = e23.at(x, y);
+          const fv v30 = e30.at(x, y);
+          m &= (side & e01.inside(v01) & e12.inside(v12)) |
+               (~side & e23.inside(v23) & e30.inside(v30));
+          if (mask_bits_v(m) == 0) continue;
+          const fv inv = side ? inv1 : inv2;
+          const fv w0 = (side ? v12 : v23) * inv;
+          const fv w1 = (side ? d : v30) * inv;
+          fv sz = w0 * za + w1 * (side ? zb1 : zb2) + (one - w0 - w1) * (side ? zc1 : zc2);
+          if (perspective) sz = one / sz;
+          m &= (sz >= near_clip) & (sz <= far_clip);
+          hits += popcount_v(mask_bits_v(m));
+          // Behind (or level with) the nearest opaque fragment: hidden, whatever its
+          // colour. The earlier fragment wins a tie.
+          m &= sz < load_quarters(depth, qk);
+          unsigned bits = mask_bits_v(m);
+          if (bits == 0) continue;
+          float zl[vector_lanes];
+          std::memcpy(zl, &sz, sizeof zl);
+          if (opaque) {
             do {
               const int l = std::countr_zero(bits);
               bits &= bits - 1;
-              shade_sample(k + static_cast<size_t>(l), row_out[ky] + co[l], zl[l], w0l[l], w1l[l],
-                           ((first >> l) & 1) != 0);
+              const int q = l / 4;
+              const int c = l % 4;
+              float* r = resolved_.data() + row_out[qy[q]] + col_out[qx[q] + c];
+              std::memcpy(r, record, sizeof record);
+              r[sample_layout::depth] = zl[l];
+              depth[qk[q] + static_cast<size_t>(c)] = zl[l];
             } while (bits != 0);
+            continue;
           }
+          float w0l[vector_lanes];
+          float w1l[vector_lanes];
+          std::memcpy(w0l, &w0, sizeof w0l);
+          std::memcpy(w1l, &w1, sizeof w1l);
+          const unsigned first = mask_bits_v(side);
+          do {
+            const int l = std::countr_zero(bits);
+            bits &= bits - 1;
+            const int q = l / 4;
+            const int c = l % 4;
+            shade_sample(qk[q] + static_cast<size_t>(c), row_out[qy[q]] + col_out[qx[q] + c], zl[l],
+                         w0l[l], w1l[l], ((first >> l) & 1) != 0);
+          } while (bits != 0);
         }
         continue;
       }

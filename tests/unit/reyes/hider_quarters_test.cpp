@@ -1,0 +1,265 @@
+// The hider's vector kernel on the micropolygons a real render makes (a fraction of a pixel,
+// a few sample columns wide, tested by quarters of four columns, two rows at a time where the
+// instruction set allows), on narrow regions whose sample rows are shorter than a vector, on
+// grids crossing bucket boundaries, and the per-vertex set-up (side codes, non-finite vertices).
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cfloat>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include "reyes/hider.h"
+#include "reyes/sampling.h"
+#include "reyes_test_util.h"
+
+namespace {
+
+using reyes::sample_layout::opacity;
+
+// A small deterministic generator (an LCG), so the scenes are the same on every machine.
+struct Lcg {
+  uint32_t state;
+  float next() {
+    state = state * 1664525u + 1013904223u;
+    return static_cast<float>(state >> 8) / 16777216.0f;
+  }
+};
+
+// Rotated, sheared, jittered grids of micropolygons from 0.3 to 3 pixels on a side (the big ones
+// span more sample columns than a vector holds), over [−3, 35]², with depth tilts (so that
+// perspective 1/z varies), transparent, matte, smooth, culled and bow-tie members.
+std::vector<reyes::ShadedGrid> fine_grids(uint32_t seed) {
+  Lcg rng{seed};
+  std::vector<reyes::ShadedGrid> grids;
+  for (int k = 0; k < 30; ++k) {
+    const int nu = 3 + static_cast<int>(rng.next() * 14);
+    const int nv = 3 + static_cast<int>(rng.next() * 14);
+    const float side = k % 7 == 6 ? 1.5f + 1.5f * rng.next() : 0.3f + 0.6f * rng.next();
+    const float angle = 6.2831853f * rng.next();
+    const float shear = 0.6f * rng.next() - 0.3f;
+    const float cx = rng.next() * 38 - 3;
+    const float cy = rng.next() * 38 - 3;
+    const float z0 = 2 + 8 * rng.next();
+    const float opacity_value = k % 4 == 1 ? 0.3f + 0.5f * rng.next() : 1.0f;
+    const std::array<float, 3> color = {rng.next(), rng.next(), rng.next()};
+    reyes::ShadedGrid g = reyes::ShadedGrid::sized(nu, nv);
+    for (int j = 0; j < nv; ++j) {
+      for (int i = 0; i < nu; ++i) {
+        const size_t v = static_cast<size_t>(j * nu + i);
+        const float u = side * (static_cast<float>(i) - 0.5f * static_cast<float>(nu));
+        const float w = side * (static_cast<float>(j) - 0.5f * static_cast<float>(nv));
+        const float du = 0.15f * side * (rng.next() - 0.5f);
+        const float dw = 0.15f * side * (rng.next() - 0.5f);
+        g.p[3 * v] = cx + std::cos(angle) * (u + shear * w) - std::sin(angle) * w + du;
+        g.p[3 * v + 1] = cy + std::sin(angle) * (u + shear * w) + std::cos(angle) * w + dw;
+        g.p[3 * v + 2] = z0 + 0.05f * u - 0.03f * w;
+        for (int c = 0; c < 3; ++c) {
+          const float shade = 0.5f + 0.5f * rng.next();
+          g.ci[3 * v + static_cast<size_t>(c)] =
+              color[static_cast<size_t>(c)] * shade * opacity_value;
+          g.oi[3 * v + static_cast<size_t>(c)] = opacity_value;
+        }
+      }
+    }
+    if (k == 9) {  // a bow-tie: two vertices swapped
+      std::swap(g.p[3 * 1], g.p[3 * 2]);
+      std::swap(g.p[3 * 1 + 1], g.p[3 * 2 + 1]);
+    }
+    g.interpolation =
+        k % 3 == 2 ? reyes::ShadingInterpolation::smooth : reyes::ShadingInterpolation::constant;
+    g.matte = k % 11 == 5;
+    g.cull = k % 5 == 3 ? reyes::FaceCull::positive_area : reyes::FaceCull::none;
+    grids.push_back(std::move(g));
+  }
+  return grids;
+}
+
+// Every resolved float of every sample of `region`, grids added in order.
+std::vector<float> resolve_region(const reyes::HiderSettings& s,
+                                  const std::vector<reyes::ShadedGrid>& grids,
+                                  reyes::PixelRect region, reyes::HiderStats* stats = nullptr) {
+  const reyes::SamplePattern pattern(s.xsamples, s.ysamples, s.jitter, s.seed);
+  reyes::BucketHider hider(s, pattern, region);
+  for (size_t g = 0; g < grids.size(); ++g) hider.add(grids[g], static_cast<uint32_t>(g));
+  hider.resolve();
+  if (stats) *stats = hider.stats();
+  std::vector<float> out;
+  for (int y = region.y0; y < region.y1; ++y) {
+    for (int x = region.x0; x < region.x1; ++x) {
+      for (int k = 0; k < pattern.per_pixel(); ++k) {
+        const float* r = hider.resolved(x, y, k);
+        out.insert(out.end(), r, r + hider.stride());
+      }
+    }
+  }
+  return out;
+}
+
+bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+}
+
+TEST(HiderQuarters, FineMicropolygonsMatchTheGeneralPathBitForBit) {
+  const std::vector<reyes::ShadedGrid> grids = fine_grids(4242);
+  const reyes::PixelRect region{-1, 0, 33, 31};
+  for (const auto& [xs, ys] :
+       {std::pair{6, 6}, std::pair{5, 3}, std::pair{1, 1}, std::pair{3, 7}, std::pair{8, 2}}) {
+    for (bool perspective : {false, true}) {
+      reyes::HiderSettings s;
+      s.xsamples = xs;
+      s.ysamples = ys;
+      s.seed = 3;
+      s.perspective = perspective;
+      reyes::HiderStats fast_stats;
+      reyes::HiderStats general_stats;
+      const std::vector<float> fast = resolve_region(s, grids, region, &fast_stats);
+      s.fast_paths = false;
+      const std::vector<float> general = resolve_region(s, grids, region, &general_stats);
+      EXPECT_TRUE(same_bits(fast, general)) << xs << "x" << ys << " perspective " << perspective;
+      EXPECT_EQ(fast_stats.sample_hits, general_stats.sample_hits);
+      EXPECT_EQ(fast_stats.micropolygons, general_stats.micropolygons);
+      EXPECT_EQ(fast_stats.culled, general_stats.culled);
+      // Not trivial: thousands of samples found, some culled micropolygons.
+      EXPECT_GT(fast_stats.sample_hits, 1000u * static_cast<unsigned>(xs * ys));
+      EXPECT_GT(fast_stats.culled, 10u);
+    }
+  }
+}
+
+TEST(HiderQuarters, GridsCrossingFourBucketsGiveTheSamplesOfOneRegion) {
+  // The per-region set-up (side codes, 1/z) and candidate search must not depend on the region:
+  // the 32 × 32 pixels hidden at once and as four 16 × 16 buckets (each grown by a pixel, as the
+  // filter margin does) give the same bits for every sample.
+  const std::vector<reyes::ShadedGrid> grids = fine_grids(77);
+  for (bool perspective : {false, true}) {
+    reyes::HiderSettings s;
+    s.xsamples = 6;
+    s.ysamples = 6;
+    s.seed = 9;
+    s.perspective = perspective;
+    const reyes::SamplePattern pattern(s.xsamples, s.ysamples, s.jitter, s.seed);
+    const reyes::PixelRect whole{0, 0, 32, 32};
+    reyes::BucketHider one(s, pattern, whole);
+    for (size_t g = 0; g < grids.size(); ++g) one.add(grids[g], static_cast<uint32_t>(g));
+    one.resolve();
+    uint64_t bucket_hits = 0;
+    int differing = 0;
+    for (int by = 0; by < 2; ++by) {
+      for (int bx = 0; bx < 2; ++bx) {
+        const reyes::PixelRect own{16 * bx, 16 * by, 16 * bx + 16, 16 * by + 16};
+        reyes::BucketHider bucket(s, pattern, own.grown(1, 1));
+        for (size_t g = 0; g < grids.size(); ++g) bucket.add(grids[g], static_cast<uint32_t>(g));
+        bucket.resolve();
+        for (int y = own.y0; y < own.y1; ++y) {
+          for (int x = own.x0; x < own.x1; ++x) {
+            for (int k = 0; k < pattern.per_pixel(); ++k) {
+              differing += std::memcmp(one.resolved(x, y, k), bucket.resolved(x, y, k),
+                                       static_cast<size_t>(one.stride()) * sizeof(float)) != 0;
+            }
+          }
+        }
+        // Hits on the bucket's own pixels only, from a region without the margin.
+        reyes::BucketHider exact(s, pattern, own);
+        for (size_t g = 0; g < grids.size(); ++g) exact.add(grids[g], static_cast<uint32_t>(g));
+        bucket_hits += exact.stats().sample_hits;
+      }
+    }
+    EXPECT_EQ(differing, 0) << "perspective " << perspective;
+    EXPECT_EQ(bucket_hits, one.stats().sample_hits);
+    EXPECT_GT(one.stats().sample_hits, 10000u);
+  }
+}
+
+TEST(HiderQuarters, NarrowRegionsFindExactlyTheSamplesInsideARectangle) {
+  // Regions one to three pixels wide have sample rows shorter than a quarter: the lanes past a
+  // row's end hold the next row's samples and must be left out. An opaque axis-aligned
+  // rectangle of small micropolygons covers exactly the samples strictly inside it (none of
+  // this seed lies on its edges), counted from the pattern's own offsets.
+  for (const auto& [xs, ys] : {std::pair{3, 3}, std::pair{1, 2}, std::pair{6, 6}}) {
+    for (int width : {1, 2, 3}) {
+      reyes::HiderSettings s;
+      s.xsamples = xs;
+      s.ysamples = ys;
+      s.seed = 21;
+      const reyes::SamplePattern pattern(xs, ys, true, 21);
+      const reyes::PixelRect region{5, 2, 5 + width, 14};
+      reyes::BucketHider hider(s, pattern, region);
+      const float x0 = 5.3f;
+      const float x1 = 7.45f;
+      const float y0 = 3.2f;
+      const float y1 = 11.6f;
+      hider.add(reyes_test::rect_grid(x0, y0, x1, y1, 4, {1, 1, 1}, 1, 12), 0);
+      hider.resolve();
+      uint64_t inside = 0;
+      for (int y = region.y0; y < region.y1; ++y) {
+        for (int x = region.x0; x < region.x1; ++x) {
+          const float* off = pattern.offsets(pattern.pattern_of(x, y));
+          for (int k = 0; k < xs * ys; ++k) {
+            const float sx = static_cast<float>(x) + off[2 * k];
+            const float sy = static_cast<float>(y) + off[2 * k + 1];
+            const bool in = sx > x0 && sx < x1 && sy > y0 && sy < y1;
+            inside += in;
+            EXPECT_EQ(hider.resolved(x, y, k)[opacity], in ? 1.0f : 0.0f)
+                << xs << "x" << ys << " width " << width << " at " << x << "," << y << " " << k;
+          }
+        }
+      }
+      EXPECT_EQ(hider.stats().sample_hits, inside);
+      EXPECT_GT(inside, 0u);
+    }
+  }
+}
+
+TEST(HiderQuarters, NonFiniteVerticesCullTheirMicropolygonsWhereverTheyAre) {
+  // The side codes are computed four vertices at a time with a scalar tail: a bad vertex in
+  // either part culls exactly the micropolygons that use it. A 7 × 6-vertex grid (42 vertices:
+  // 40 in the vector part, 2 in the tail) over [2, 14] × [2, 12], wholly inside the region.
+  const float bad_values[3] = {std::numeric_limits<float>::quiet_NaN(),
+                               std::numeric_limits<float>::infinity(),
+                               -std::numeric_limits<float>::infinity()};
+  for (int vertex : {8, 17, 40, 41}) {
+    for (int coordinate = 0; coordinate < 3; ++coordinate) {
+      for (float bad : bad_values) {
+        reyes::ShadedGrid g = reyes::ShadedGrid::sized(7, 6);
+        for (int j = 0; j < 6; ++j) {
+          for (int i = 0; i < 7; ++i) {
+            const size_t v = static_cast<size_t>(j * 7 + i);
+            g.p[3 * v] = 2 + 2 * static_cast<float>(i);
+            g.p[3 * v + 1] = 2 + 2 * static_cast<float>(j);
+            g.p[3 * v + 2] = 5;
+            for (int c = 0; c < 3; ++c) g.oi[3 * v + static_cast<size_t>(c)] = 1;
+          }
+        }
+        g.p[3 * static_cast<size_t>(vertex) + static_cast<size_t>(coordinate)] = bad;
+        // The micropolygons using vertex (vi, vj): those at (vi − 1 … vi, vj − 1 … vj) that
+        // exist in the 6 × 5 micropolygon grid.
+        const int vi = vertex % 7;
+        const int vj = vertex / 7;
+        uint64_t users = 0;
+        for (int j = vj - 1; j <= vj; ++j) {
+          for (int i = vi - 1; i <= vi; ++i) users += i >= 0 && i < 6 && j >= 0 && j < 5;
+        }
+        for (bool perspective : {false, true}) {
+          reyes::HiderSettings s;
+          s.xsamples = 2;
+          s.ysamples = 2;
+          s.perspective = perspective;
+          const reyes::SamplePattern pattern(2, 2, true, 0);
+          reyes::BucketHider hider(s, pattern, reyes::PixelRect{0, 0, 16, 16});
+          hider.add(g, 0);
+          hider.resolve();
+          EXPECT_EQ(hider.stats().culled, users)
+              << "vertex " << vertex << " coordinate " << coordinate << " value " << bad;
+          EXPECT_EQ(hider.stats().micropolygons, 30 - users);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
