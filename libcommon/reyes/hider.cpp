@@ -678,6 +678,7 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
                                  0};
         static_assert(sample_layout::color == 0 && sample_layout::opacity == 3 &&
                       sample_layout::depth == 6 && sample_layout::aovs == 8);
+        float* const resolved = resolved_.data();
         int ky = sy0;
         int kx = sx0;
         while (ky <= sy1) {
@@ -728,16 +729,25 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
           if (bits == 0) continue;
           float zl[vector_lanes];
           std::memcpy(zl, &sz, sizeof zl);
+          // Per quarter: its records' row, column offsets and depths.
+          float* q_out[quarters];
+          const size_t* q_col[quarters];
+          float* q_depth[quarters];
+          for (int q = 0; q < quarters; ++q) {
+            q_out[q] = resolved + row_out[qy[q]];
+            q_col[q] = col_out + qx[q];
+            q_depth[q] = depth + qk[q];
+          }
           if (opaque) {
             do {
               const int l = std::countr_zero(bits);
               bits &= bits - 1;
               const int q = l / 4;
               const int c = l % 4;
-              float* r = resolved_.data() + row_out[qy[q]] + col_out[qx[q] + c];
+              float* r = q_out[q] + q_col[q][c];
               std::memcpy(r, record, sizeof record);
               r[sample_layout::depth] = zl[l];
-              depth[qk[q] + static_cast<size_t>(c)] = zl[l];
+              q_depth[q][c] = zl[l];
             } while (bits != 0);
             continue;
           }
@@ -751,7 +761,7 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
             bits &= bits - 1;
             const int q = l / 4;
             const int c = l % 4;
-            shade_sample(qk[q] + static_cast<size_t>(c), row_out[qy[q]] + col_out[qx[q] + c], zl[l],
+            shade_sample(qk[q] + static_cast<size_t>(c), row_out[qy[q]] + q_col[q][c], zl[l],
                          w0l[l], w1l[l], ((first >> l) & 1) != 0);
           } while (bits != 0);
         }
