@@ -101,11 +101,26 @@ void BucketRenderer::build_weights() {
           if (w != 0) list.push_back({s, w});
         }
         double sum = 0;
-        for (const WeightEntry& e : list) sum += e.weight;
+        for (const WeightEntry& e : list) {
+          sum += e.weight;
+          if (!std::isfinite(e.weight)) weights_finite_ = false;
+        }
         weight_sums_[static_cast<size_t>(&list - weights_.data())] = sum;
       }
     }
   }
+  // A lower bound of any pixel's weight sum: per offset, the smallest over the patterns. It is
+  // a sum of a few doubles near 1, so its rounding is far below the margin asked for.
+  double lowest = 0;
+  for (int o = 0; o < offsets; ++o) {
+    double m = INFINITY;
+    for (int pt = 0; pt < pattern_.pattern_count(); ++pt) {
+      m = std::min(m, weight_sums_[static_cast<size_t>(pt) * static_cast<size_t>(offsets) +
+                                   static_cast<size_t>(o)]);
+    }
+    lowest += m;
+  }
+  empty_is_zero_ = weights_finite_ && lowest >= 1e-6;
 }
 
 std::optional<BucketSpan> BucketRenderer::span_of(float minx, float miny, float maxx,
@@ -220,8 +235,28 @@ void BucketRenderer::filter_bucket(int bucket, const BucketHider& hider, RenderS
   const int n = pattern_.per_pixel();
   const int aov_channels = channels - sample_layout::aovs;
   std::vector<float> acc(static_cast<size_t>(channels));
+  // Whether pixel (x, y)'s filter neighbourhood holds only untouched (empty) pixels.
+  auto all_empty = [&](int x, int y) {
+    for (int qy = y - margin_y_; qy <= y + margin_y_; ++qy) {
+      for (int qx = x - margin_x_; qx <= x + margin_x_; ++qx) {
+        if (hider.touched(qx, qy)) return false;
+      }
+    }
+    return true;
+  };
+  const bool any = hider.any_touched();
   for (int y = core.y0; y < core.y1; ++y) {
     for (int x = core.x0; x < core.x1; ++x) {
+      if (empty_is_zero_ && (!any || all_empty(x, y))) {
+        // What the loops below compute for it: colour, opacity and AOVs +0 (see
+        // empty_is_zero_), depth FLT_MAX for every depth filter (min and max of FLT_MAX, and
+        // the average of no depths). The padding float is never written.
+        float* out = framebuffer_.pixel(x, y);
+        std::fill(out, out + 6, 0.0f);
+        out[sample_layout::depth] = FLT_MAX;
+        std::fill(out + sample_layout::aovs, out + channels, 0.0f);
+        continue;
+      }
       float c8[8] = {0, 0, 0, 0, 0, 0, 0, 0};
       std::fill(acc.begin(), acc.end(), 0.0f);
       double wsum = 0;
@@ -232,6 +267,8 @@ void BucketRenderer::filter_bucket(int bucket, const BucketHider& hider, RenderS
           const size_t table = static_cast<size_t>(hider.pattern_at(qx, qy)) * offsets +
                                static_cast<size_t>((oy + margin_y_) * ox_count + (ox + margin_x_));
           wsum += weight_sums_[table];
+          // An empty pixel's terms are ±0 (see weights_finite_).
+          if (weights_finite_ && !hider.touched(qx, qy)) continue;
           const float* samples = hider.resolved(qx, qy, 0);
           const int stride = hider.stride();
           for (const WeightEntry& e : weights_[table]) {

@@ -173,6 +173,13 @@ class BucketRenderer {
   // pixel `offset` away; offsets run over (2·margin_y+1) × (2·margin_x+1), row-major.
   std::vector<std::vector<WeightEntry>> weights_;
   std::vector<double> weight_sums_;  // the sum of each list's weights
+  // Every weight is finite, so an empty sample's terms (weight · 0) are ±0 and can be left out
+  // of a sum (which starts at +0 and so is never −0) without changing a bit.
+  bool weights_finite_ = true;
+  // Moreover every pixel's weight sum is positive and large enough for its float inverse to be
+  // finite: a pixel whose whole neighbourhood is empty filters to exactly +0 in colour,
+  // opacity and AOVs.
+  bool empty_is_zero_ = false;
   RenderStats stats_;
 };
 

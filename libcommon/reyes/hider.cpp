@@ -207,11 +207,24 @@ BucketHider::BucketHider(const HiderSettings& settings, const SamplePattern& pat
     pattern_x_[q] = pattern_.offsets(0)[2 * q];
     pattern_y_[q] = pattern_.offsets(0)[2 * q + 1];
   }
+  empty_.assign(static_cast<size_t>(per_pixel_) * static_cast<size_t>(stride_), 0.0f);
+  for (int s = 0; s < per_pixel_; ++s) {
+    empty_[static_cast<size_t>(s * stride_ + sample_layout::depth)] = FLT_MAX;
+  }
   reset(region);
 }
 
 void BucketHider::reset(PixelRect region) {
   region_ = region;
+  prepared_ = false;
+  fragments_.clear();
+  fragment_aovs_.clear();
+  stats_ = {};
+  peak_bytes_ = 0;
+}
+
+void BucketHider::prepare() {
+  prepared_ = true;
   const int w = region_.width();
   const int h = region_.height();
   const int xs = pattern_.xsamples();
@@ -223,8 +236,6 @@ void BucketHider::reset(PixelRect region) {
   const size_t stride = static_cast<size_t>(stride_);
   // Padded by 4 for the 4-wide loads at the end of the last row.
   depth_.assign(n + 4, INFINITY);
-  fragments_.clear();
-  fragment_aovs_.clear();
   pixel_pattern_.resize(pixels);
   size_t at = 0;
   for (int y = region_.y0; y < region_.y1; ++y) {
@@ -313,8 +324,6 @@ void BucketHider::reset(PixelRect region) {
   for (size_t q = col_lo_.size(); q-- > 1;) col_lo_[q - 1] = std::min(col_lo_[q - 1], col_lo_[q]);
   for (size_t q = 1; q < row_hi_.size(); ++q) row_hi_[q] = std::max(row_hi_[q], row_hi_[q - 1]);
   for (size_t q = row_lo_.size(); q-- > 1;) row_lo_[q - 1] = std::min(row_lo_[q - 1], row_lo_[q]);
-  stats_ = {};
-  peak_bytes_ = 0;
 }
 
 template <bool Aovs>
@@ -353,6 +362,7 @@ template <bool Aovs>
 
 void BucketHider::add(const ShadedGrid& grid, uint32_t sequence) {
   if (region_.empty()) return;
+  if (!prepared_) prepare();
   const bool smooth = grid.interpolation == ShadingInterpolation::smooth;
   if (aov_floats_ > 0) {
     smooth ? add_grid<true, true>(grid, sequence) : add_grid<false, true>(grid, sequence);
@@ -690,6 +700,33 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
   stats_.sample_hits += hits;
 }
 
+void BucketHider::mark_touched() {
+  const int w = region_.width();
+  touched_.assign(static_cast<size_t>(w) * static_cast<size_t>(region_.height()), 0);
+  any_touched_ = false;
+  if (!prepared_) return;
+  const int xs = pattern_.xsamples();
+  const int ys = pattern_.ysamples();
+  // An opaque fragment left its depth (finite) in depth_; the others are in fragments_.
+  const float* dz = depth_.data();
+  for (int ky = 0; ky < sub_h_; ++ky) {
+    uint8_t* touched_row = touched_.data() + static_cast<size_t>(ky / ys * w);
+    for (int px = 0; px < w; ++px, dz += xs) {
+      bool hit = false;
+      for (int si = 0; si < xs; ++si) hit |= dz[si] < INFINITY;
+      touched_row[px] |= static_cast<uint8_t>(hit);
+    }
+  }
+  const uint32_t sub_w = static_cast<uint32_t>(sub_w_);
+  for (const Fragment& f : fragments_) {
+    const uint32_t ky = f.sample / sub_w;
+    const uint32_t kx = f.sample % sub_w;
+    touched_[static_cast<size_t>(ky / static_cast<uint32_t>(ys)) * static_cast<size_t>(w) +
+             static_cast<size_t>(kx / static_cast<uint32_t>(xs))] = 1;
+  }
+  any_touched_ = std::find(touched_.begin(), touched_.end(), uint8_t{1}) != touched_.end();
+}
+
 void BucketHider::resolve() {
   // Fragments grouped by sample, front to back; equal depths in arrival order.
   std::sort(fragments_.begin(), fragments_.end(), [](const Fragment& a, const Fragment& b) {
@@ -702,27 +739,38 @@ void BucketHider::resolve() {
                  fragment_aovs_.capacity() + resolved_.capacity()) *
                     sizeof(float) +
                 (row_out_.capacity() + col_out_.capacity()) * sizeof(size_t) +
-                fragments_.capacity() * sizeof(Fragment) + pixel_pattern_.capacity() * sizeof(int);
+                fragments_.capacity() * sizeof(Fragment) + pixel_pattern_.capacity() * sizeof(int) +
+                touched_.capacity();
+  mark_touched();
+  if (!any_touched_) return;  // nothing was recorded: no fragments either
   // Opacity clamps to 1, so a threshold above 1 acts as 1: an opaque fragment reaches it.
   const float zt[3] = {std::min(settings_.zthreshold[0], 1.0f),
                        std::min(settings_.zthreshold[1], 1.0f),
                        std::min(settings_.zthreshold[2], 1.0f)};
   nearest_set_.resize(settings_.aovs.size());
   aov_value_.resize(static_cast<size_t>(aov_floats_));
-  // Samples no opaque fragment reached: empty (no colour, no opacity, depth FLT_MAX, AOVs 0)
-  // until the fragments below, if any, are composited over nothing.
+  // Samples of touched pixels no opaque fragment reached: empty (no colour, no opacity, depth
+  // FLT_MAX, AOVs 0) until the fragments below, if any, are composited over nothing. Untouched
+  // pixels are not written: resolved() and the filter know them empty.
   {
     const f4 head = {0, 0, 0, 0};
     const f4 tail = {0, 0, FLT_MAX, 0};
+    const int xs = pattern_.xsamples();
+    const int ys = pattern_.ysamples();
+    const int w = region_.width();
     const float* dz = depth_.data();
     for (int ky = 0; ky < sub_h_; ++ky) {
       float* out_row = resolved_.data() + row_out_[static_cast<size_t>(ky)];
-      for (int kx = 0; kx < sub_w_; ++kx, ++dz) {
-        if (*dz < INFINITY) continue;
-        float* r = out_row + col_out_[static_cast<size_t>(kx)];
-        store4(r, head);
-        store4(r + 4, tail);
-        std::fill(r + sample_layout::aovs, r + stride_, 0.0f);
+      const uint8_t* touched_row = touched_.data() + static_cast<size_t>(ky / ys * w);
+      for (int px = 0; px < w; ++px, dz += xs) {
+        if (touched_row[px] == 0) continue;
+        for (int si = 0; si < xs; ++si) {
+          if (dz[si] < INFINITY) continue;
+          float* r = out_row + col_out_[static_cast<size_t>(px * xs + si)];
+          store4(r, head);
+          store4(r + 4, tail);
+          if (aov_floats_ > 0) std::fill(r + sample_layout::aovs, r + stride_, 0.0f);
+        }
       }
     }
   }

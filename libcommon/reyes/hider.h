@@ -69,6 +69,8 @@ class BucketHider {
   BucketHider(const HiderSettings& settings, const SamplePattern& pattern, PixelRect region);
 
   // Starts over on `region`, keeping the allocated storage (one hider serves many buckets).
+  // The sample storage is laid out by the first add() after it, so a region no grid is added
+  // to costs almost nothing: resolve() then finds every pixel untouched.
   void reset(PixelRect region);
 
   // Busts `grid` into micropolygons and records the fragments it leaves on the region's
@@ -79,20 +81,32 @@ class BucketHider {
   // most once, bow-ties included. The grid must pass ShadedGrid::check().
   void add(const ShadedGrid& grid, uint32_t sequence);
 
-  // Composites every sample's fragments front to back; afterwards resolved() is valid.
+  // Composites every sample's fragments front to back; afterwards resolved() and touched()
+  // are valid.
   void resolve();
 
   const PixelRect& region() const { return region_; }
   int stride() const { return stride_; }
-  // The resolved values (layout in sample_layout) of sample s of pixel (x, y) in region().
+  // Whether any fragment (opaque or not, visible or later hidden) was recorded on a sample of
+  // pixel (x, y) in region(). Every sample of an untouched pixel is empty: colour and opacity
+  // 0, depth FLT_MAX, AOVs 0.
+  bool touched(int x, int y) const { return touched_[pixel_index(x, y)] != 0; }
+  // Whether touched() holds for some pixel of region().
+  bool any_touched() const { return any_touched_; }
+  // The resolved values (layout in sample_layout) of sample s of pixel (x, y) in region(). For
+  // an untouched pixel, `stride()` floats of the empty value (the same storage for every
+  // untouched pixel, consecutive samples `stride()` apart as for a touched one).
   const float* resolved(int x, int y, int s) const {
-    return resolved_.data() + sample_index(x, y, s) * static_cast<size_t>(stride_);
+    const size_t p = pixel_index(x, y);
+    if (touched_[p] == 0)
+      return empty_.data() + static_cast<size_t>(s) * static_cast<size_t>(stride_);
+    return resolved_.data() + (p * static_cast<size_t>(per_pixel_) + static_cast<size_t>(s)) *
+                                  static_cast<size_t>(stride_);
   }
-  // The jitter pattern of pixel (x, y) in region() (SamplePattern::pattern_of, cached).
+  // The jitter pattern of pixel (x, y) in region() (SamplePattern::pattern_of, cached once the
+  // storage is laid out).
   int pattern_at(int x, int y) const {
-    return pixel_pattern_[static_cast<size_t>(y - region_.y0) *
-                              static_cast<size_t>(region_.width()) +
-                          static_cast<size_t>(x - region_.x0)];
+    return prepared_ ? pixel_pattern_[pixel_index(x, y)] : pattern_.pattern_of(x, y);
   }
   const HiderStats& stats() const { return stats_; }
   // The memory the sample and fragment storage held for this region (measured at resolve()).
@@ -110,12 +124,14 @@ class BucketHider {
     uint32_t aov_offset;  // into fragment_aovs_
   };
 
-  size_t sample_index(int x, int y, int s) const {
-    return (static_cast<size_t>(y - region_.y0) * static_cast<size_t>(region_.width()) +
-            static_cast<size_t>(x - region_.x0)) *
-               static_cast<size_t>(per_pixel_) +
-           static_cast<size_t>(s);
+  size_t pixel_index(int x, int y) const {
+    return static_cast<size_t>(y - region_.y0) * static_cast<size_t>(region_.width()) +
+           static_cast<size_t>(x - region_.x0);
   }
+  // Lays out the sample storage of region_ (the work reset() defers to the first add()).
+  void prepare();
+  // Sets touched_ from depth_ and the fragments (after the fragments are sorted).
+  void mark_touched();
   template <bool Smooth, bool Aovs>
   void add_grid(const ShadedGrid& grid, uint32_t sequence);
   // Records a visible fragment of internal sample `sample`, whose resolved values start at
@@ -162,6 +178,12 @@ class BucketHider {
   std::vector<float> fragment_aovs_;
   std::vector<float> resolved_;
   std::vector<int> pixel_pattern_;
+  bool prepared_ = false;  // the storage is laid out for region_ (see reset())
+  // Per pixel of the region (row-major): 1 when touched() (set by resolve()).
+  std::vector<uint8_t> touched_;
+  bool any_touched_ = false;
+  // One pixel's samples of the empty value (resolved() of an untouched pixel).
+  std::vector<float> empty_;
   // Per-add() scratch, kept to avoid allocations: per-vertex depth (1/z under perspective) and
   // side codes against the region, the AOV sources and one fragment's AOV values.
   std::vector<float> vertex_z_;
