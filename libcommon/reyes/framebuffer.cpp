@@ -4,6 +4,8 @@
 #include <cfloat>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -98,7 +100,10 @@ void BucketRenderer::build_weights() {
           const float dy = static_cast<float>(oy) + off[2 * s + 1] - 0.5f;
           if (!f.in_window(dx, dy)) continue;
           const float w = f(dx, dy);
-          if (w != 0) list.push_back({s, w});
+          if (w != 0) {
+            list.push_back(
+                {static_cast<uint32_t>(s) * static_cast<uint32_t>(framebuffer_.channels), w});
+          }
         }
         double sum = 0;
         for (const WeightEntry& e : list) {
@@ -226,15 +231,121 @@ void BucketRenderer::render_bucket(int bucket, RenderStats& local, BucketHider& 
   filter_bucket(bucket, hider, local);
 }
 
+namespace {
+
+// Four float lanes (GCC vector extensions): lane by lane IEEE single precision, the same bits
+// as the scalar expressions.
+using f4 = float __attribute__((vector_size(16)));
+
+inline f4 load4(const float* p) {
+  f4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+}  // namespace
+
+template <int K>
+void BucketRenderer::filter_color(const BucketHider& hider, const int* xs, int y, float (*c)[8],
+                                  double* wsum) const {
+  const int ox_count = 2 * margin_x_ + 1;
+  const size_t offsets = static_cast<size_t>(ox_count) * static_cast<size_t>(2 * margin_y_ + 1);
+  f4 lo[K];
+  f4 hi[K];
+  for (int k = 0; k < K; ++k) {
+    lo[k] = f4{0, 0, 0, 0};
+    hi[k] = f4{0, 0, 0, 0};
+    wsum[k] = 0;
+  }
+  for (int oy = -margin_y_; oy <= margin_y_; ++oy) {
+    for (int ox = -margin_x_; ox <= margin_x_; ++ox) {
+      const WeightEntry* list[K];
+      const float* samples[K];
+      size_t count[K];
+      size_t common = SIZE_MAX;
+      for (int k = 0; k < K; ++k) {
+        const int qx = xs[k] + ox;
+        const int qy = y + oy;
+        const size_t table = static_cast<size_t>(hider.pattern_at(qx, qy)) * offsets +
+                             static_cast<size_t>((oy + margin_y_) * ox_count + (ox + margin_x_));
+        wsum[k] += weight_sums_[table];
+        list[k] = weights_[table].data();
+        samples[k] = hider.resolved(qx, qy, 0);
+        // An empty pixel's terms are ±0 (see weights_finite_).
+        count[k] = weights_finite_ && !hider.touched(qx, qy) ? 0 : weights_[table].size();
+        common = std::min(common, count[k]);
+      }
+      // c[k][ch] += weight · v[ch] for the 8 floats of each sample (depth and padding ride
+      // along unused), in list order; the K pixels side by side while all have terms left.
+      size_t i = 0;
+      for (; i < common; ++i) {
+        for (int k = 0; k < K; ++k) {
+          const WeightEntry& e = list[k][i];
+          const f4 w = {e.weight, e.weight, e.weight, e.weight};
+          const float* v = samples[k] + e.offset;
+          lo[k] += w * load4(v);
+          hi[k] += w * load4(v + 4);
+        }
+      }
+      for (int k = 0; k < K; ++k) {
+        for (size_t j = i; j < count[k]; ++j) {
+          const WeightEntry& e = list[k][j];
+          const f4 w = {e.weight, e.weight, e.weight, e.weight};
+          const float* v = samples[k] + e.offset;
+          lo[k] += w * load4(v);
+          hi[k] += w * load4(v + 4);
+        }
+      }
+    }
+  }
+  for (int k = 0; k < K; ++k) {
+    std::memcpy(c[k], &lo[k], sizeof lo[k]);
+    std::memcpy(c[k] + 4, &hi[k], sizeof hi[k]);
+  }
+}
+
+void BucketRenderer::finish_pixel(const BucketHider& hider, int x, int y, const float* c,
+                                  const float* aov, double wsum) {
+  float* out = framebuffer_.pixel(x, y);
+  const float inv = wsum != 0 ? static_cast<float>(1 / wsum) : 0.0f;
+  for (int ch = 0; ch < 6; ++ch) out[ch] = c[ch] * inv;
+  const int aov_channels = framebuffer_.channels - sample_layout::aovs;
+  for (int ch = 0; ch < aov_channels; ++ch) out[sample_layout::aovs + ch] = aov[ch] * inv;
+  // Depth comes from the pixel's own samples, never through the colour filter (5.8).
+  const int n = pattern_.per_pixel();
+  float depth = settings_.depth_filter == DepthFilter::max ? -FLT_MAX : FLT_MAX;
+  double dsum = 0;
+  int dcount = 0;
+  for (int s = 0; s < n; ++s) {
+    const float z = hider.resolved(x, y, s)[sample_layout::depth];
+    switch (settings_.depth_filter) {
+      case DepthFilter::min:
+        depth = std::min(depth, z);
+        break;
+      case DepthFilter::max:
+        depth = std::max(depth, z);
+        break;
+      case DepthFilter::average:
+        if (z != FLT_MAX) {
+          dsum += z;
+          ++dcount;
+        }
+        break;
+    }
+  }
+  if (settings_.depth_filter == DepthFilter::average) {
+    depth = dcount > 0 ? static_cast<float>(dsum / dcount) : FLT_MAX;
+  }
+  out[sample_layout::depth] = depth;
+}
+
 void BucketRenderer::filter_bucket(int bucket, const BucketHider& hider, RenderStats& local) {
   const PixelRect core = bucket_rect(bucket);
   const int channels = framebuffer_.channels;
   const auto hidden = std::chrono::steady_clock::now();
   const int ox_count = 2 * margin_x_ + 1;
   const size_t offsets = static_cast<size_t>(ox_count) * static_cast<size_t>(2 * margin_y_ + 1);
-  const int n = pattern_.per_pixel();
   const int aov_channels = channels - sample_layout::aovs;
-  std::vector<float> acc(static_cast<size_t>(channels));
   // Whether pixel (x, y)'s filter neighbourhood holds only untouched (empty) pixels.
   auto all_empty = [&](int x, int y) {
     for (int qy = y - margin_y_; qy <= y + margin_y_; ++qy) {
@@ -245,75 +356,64 @@ void BucketRenderer::filter_bucket(int bucket, const BucketHider& hider, RenderS
     return true;
   };
   const bool any = hider.any_touched();
+  std::vector<float> acc(static_cast<size_t>(aov_channels));
+  int pending[4];
+  int npending = 0;
+  float c[4][8];
+  double wsum[4];
   for (int y = core.y0; y < core.y1; ++y) {
     for (int x = core.x0; x < core.x1; ++x) {
       if (empty_is_zero_ && (!any || all_empty(x, y))) {
-        // What the loops below compute for it: colour, opacity and AOVs +0 (see
-        // empty_is_zero_), depth FLT_MAX for every depth filter (min and max of FLT_MAX, and
-        // the average of no depths). The padding float is never written.
+        // What the filter computes for it: colour, opacity and AOVs +0 (see empty_is_zero_),
+        // depth FLT_MAX for every depth filter (min and max of FLT_MAX, and the average of no
+        // depths). The padding float is never written.
         float* out = framebuffer_.pixel(x, y);
         std::fill(out, out + 6, 0.0f);
         out[sample_layout::depth] = FLT_MAX;
         std::fill(out + sample_layout::aovs, out + channels, 0.0f);
         continue;
       }
+      if (aov_channels == 0) {
+        // Four pixels of the row at a time.
+        pending[npending++] = x;
+        if (npending == 4) {
+          filter_color<4>(hider, pending, y, c, wsum);
+          for (int k = 0; k < 4; ++k) finish_pixel(hider, pending[k], y, c[k], nullptr, wsum[k]);
+          npending = 0;
+        }
+        continue;
+      }
+      // With AOVs, one pixel at a time, colour and AOVs together.
       float c8[8] = {0, 0, 0, 0, 0, 0, 0, 0};
       std::fill(acc.begin(), acc.end(), 0.0f);
-      double wsum = 0;
+      double sum = 0;
       for (int oy = -margin_y_; oy <= margin_y_; ++oy) {
         for (int ox = -margin_x_; ox <= margin_x_; ++ox) {
           const int qx = x + ox;
           const int qy = y + oy;
           const size_t table = static_cast<size_t>(hider.pattern_at(qx, qy)) * offsets +
                                static_cast<size_t>((oy + margin_y_) * ox_count + (ox + margin_x_));
-          wsum += weight_sums_[table];
+          sum += weight_sums_[table];
           // An empty pixel's terms are ±0 (see weights_finite_).
           if (weights_finite_ && !hider.touched(qx, qy)) continue;
           const float* samples = hider.resolved(qx, qy, 0);
-          const int stride = hider.stride();
           for (const WeightEntry& e : weights_[table]) {
-            const float* v = samples + static_cast<size_t>(e.sample) * static_cast<size_t>(stride);
-            // The first 8 floats in one go (vectorised); only colour and opacity are kept —
-            // depth (v[6]) is not filtered and v[7] is padding.
-            for (int c = 0; c < 8; ++c) c8[c] += e.weight * v[c];
-            for (int c = 0; c < aov_channels; ++c) {
-              acc[static_cast<size_t>(c)] += e.weight * v[sample_layout::aovs + c];
+            const float* v = samples + e.offset;
+            for (int ch = 0; ch < 8; ++ch) c8[ch] += e.weight * v[ch];
+            for (int ch = 0; ch < aov_channels; ++ch) {
+              acc[static_cast<size_t>(ch)] += e.weight * v[sample_layout::aovs + ch];
             }
           }
         }
       }
-      float* out = framebuffer_.pixel(x, y);
-      const float inv = wsum != 0 ? static_cast<float>(1 / wsum) : 0.0f;
-      for (int c = 0; c < 6; ++c) out[c] = c8[c] * inv;
-      for (int c = 0; c < aov_channels; ++c) {
-        out[sample_layout::aovs + c] = acc[static_cast<size_t>(c)] * inv;
-      }
-      // Depth comes from the pixel's own samples, never through the colour filter (5.8).
-      float depth = settings_.depth_filter == DepthFilter::max ? -FLT_MAX : FLT_MAX;
-      double dsum = 0;
-      int dcount = 0;
-      for (int s = 0; s < n; ++s) {
-        const float z = hider.resolved(x, y, s)[sample_layout::depth];
-        switch (settings_.depth_filter) {
-          case DepthFilter::min:
-            depth = std::min(depth, z);
-            break;
-          case DepthFilter::max:
-            depth = std::max(depth, z);
-            break;
-          case DepthFilter::average:
-            if (z != FLT_MAX) {
-              dsum += z;
-              ++dcount;
-            }
-            break;
-        }
-      }
-      if (settings_.depth_filter == DepthFilter::average) {
-        depth = dcount > 0 ? static_cast<float>(dsum / dcount) : FLT_MAX;
-      }
-      out[sample_layout::depth] = depth;
+      finish_pixel(hider, x, y, c8, acc.data(), sum);
     }
+    // The row's last pixels, one by one.
+    for (int k = 0; k < npending; ++k) {
+      filter_color<1>(hider, pending + k, y, c, wsum);
+      finish_pixel(hider, pending[k], y, c[0], nullptr, wsum[0]);
+    }
+    npending = 0;
   }
   local.filter_seconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - hidden).count();

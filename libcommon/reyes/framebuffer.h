@@ -153,10 +153,21 @@ class BucketRenderer {
 
  private:
   struct WeightEntry {
-    int sample;
+    uint32_t offset;  // of the sample's resolved values from its pixel's first (in floats)
     float weight;
   };
   void build_weights();
+  // Filters colour and opacity (the first 8 floats of sample_layout) of the K pixels (xs[k], y)
+  // of `hider`'s region into c[k] (8 floats each) and their weight sums into wsum[k], each
+  // pixel's terms added in the same order as for one pixel alone: the K sums are interleaved
+  // only to overlap their additions. For renders without AOVs.
+  template <int K>
+  void filter_color(const BucketHider& hider, const int* xs, int y, float (*c)[8],
+                    double* wsum) const;
+  // Writes pixel (x, y)'s framebuffer values from its filtered colour and opacity, AOVs
+  // (`aov`, null without AOVs) and weight sum, and its depth from its own samples.
+  void finish_pixel(const BucketHider& hider, int x, int y, const float* c, const float* aov,
+                    double wsum);
   void render_bucket(int bucket, RenderStats& local, BucketHider& hider);
 
   RenderSettings settings_;
