@@ -10,6 +10,11 @@
 #include <mutex>
 #include <thread>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
+
 namespace reyes {
 
 std::optional<DepthFilter> depth_filter_by_name(std::string_view name) {
@@ -32,6 +37,31 @@ PixelRect crop_rect(int xres, int yres, const std::array<float, 4>& crop) {
   return r;
 }
 
+namespace {
+
+// Asks the kernel to back [p, p + bytes) with transparent huge pages where it can (Linux,
+// "madvise" mode). A framebuffer at film resolution is tens of MB: zeroing it in 4 KiB pages
+// costs thousands of page faults, on the main thread before any bucket starts (about 0.2 s of
+// CPU for 1800 × 1200 on a virtual machine), in 2 MiB pages a few dozen. Only a hint: nothing
+// changes where it is not honoured.
+void advise_huge_pages(void* p, size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr uintptr_t huge = uintptr_t{2} << 20;
+  if (bytes < 2 * huge) return;
+  const long page = sysconf(_SC_PAGESIZE);
+  if (page <= 0) return;
+  const uintptr_t mask = static_cast<uintptr_t>(page) - 1;
+  const uintptr_t begin = (reinterpret_cast<uintptr_t>(p) + mask) & ~mask;
+  const uintptr_t end = (reinterpret_cast<uintptr_t>(p) + bytes) & ~mask;
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
+
+}  // namespace
+
 int filter_margin(float width) {
   // Pixel q's samples sit at dx ∈ (q−p−0.5, q−p+0.5) from p's centre; they can fall inside the
   // window |dx| ≤ width/2 only when |q−p| < width/2 + 0.5.
@@ -52,10 +82,12 @@ BucketRenderer::BucketRenderer(const RenderSettings& settings)
   int aov_floats = 0;
   for (const AovChannel& a : settings_.hider.aovs) aov_floats += a.size;
   framebuffer_.channels = sample_layout::aovs + aov_floats;
-  framebuffer_.data.assign(framebuffer_.window.width() *
-                               static_cast<size_t>(framebuffer_.window.height()) *
-                               static_cast<size_t>(framebuffer_.channels),
-                           0.0f);
+  const size_t floats = framebuffer_.window.width() *
+                        static_cast<size_t>(framebuffer_.window.height()) *
+                        static_cast<size_t>(framebuffer_.channels);
+  framebuffer_.data.reserve(floats);
+  advise_huge_pages(framebuffer_.data.data(), floats * sizeof(float));
+  framebuffer_.data.assign(floats, 0.0f);
   const PixelRect& w = framebuffer_.window;
   buckets_x_ = (w.width() + settings_.bucket_width - 1) / settings_.bucket_width;
   buckets_y_ = (w.height() + settings_.bucket_height - 1) / settings_.bucket_height;
