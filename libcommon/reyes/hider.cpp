@@ -207,6 +207,27 @@ BucketHider::BucketHider(const HiderSettings& settings, const SamplePattern& pat
     pattern_x_[q] = pattern_.offsets(0)[2 * q];
     pattern_y_[q] = pattern_.offsets(0)[2 * q + 1];
   }
+  // Each pattern's smallest and largest x offset per sub-cell column and y offset per row.
+  const int xs = pattern_.xsamples();
+  const int ys = pattern_.ysamples();
+  const size_t patterns = static_cast<size_t>(pattern_.pattern_count());
+  pattern_col_lo_.assign(patterns * static_cast<size_t>(xs), INFINITY);
+  pattern_col_hi_.assign(patterns * static_cast<size_t>(xs), -INFINITY);
+  pattern_row_lo_.assign(patterns * static_cast<size_t>(ys), INFINITY);
+  pattern_row_hi_.assign(patterns * static_cast<size_t>(ys), -INFINITY);
+  for (size_t pt = 0; pt < patterns; ++pt) {
+    for (int sj = 0; sj < ys; ++sj) {
+      for (int si = 0; si < xs; ++si) {
+        const size_t q = pt * static_cast<size_t>(per_pixel_) + static_cast<size_t>(sj * xs + si);
+        const size_t c = pt * static_cast<size_t>(xs) + static_cast<size_t>(si);
+        const size_t r = pt * static_cast<size_t>(ys) + static_cast<size_t>(sj);
+        pattern_col_lo_[c] = std::min(pattern_col_lo_[c], pattern_x_[q]);
+        pattern_col_hi_[c] = std::max(pattern_col_hi_[c], pattern_x_[q]);
+        pattern_row_lo_[r] = std::min(pattern_row_lo_[r], pattern_y_[q]);
+        pattern_row_hi_[r] = std::max(pattern_row_hi_[r], pattern_y_[q]);
+      }
+    }
+  }
   empty_.assign(static_cast<size_t>(per_pixel_) * static_cast<size_t>(stride_), 0.0f);
   for (int s = 0; s < per_pixel_; ++s) {
     empty_[static_cast<size_t>(s * stride_ + sample_layout::depth)] = FLT_MAX;
@@ -289,37 +310,35 @@ void BucketHider::prepare() {
   resolved_.resize(n * stride);
   // Monotone extents of the sample columns and rows (see col_hi_), which turn a bound into
   // exactly the sub-cell columns and rows that can hold a sample inside it.
-  row_lo_.resize(static_cast<size_t>(sub_h_));
-  row_hi_.resize(static_cast<size_t>(sub_h_));
-  // Four columns at a time (the arrays are padded; the padding is NaN, which the
-  // comparisons below never pick, and the extents' own padding is never read).
-  col_lo_.resize(static_cast<size_t>(sub_w_) + 4);
-  col_hi_.resize(static_cast<size_t>(sub_w_) + 4);
-  std::fill(col_lo_.begin(), col_lo_.end(), INFINITY);
-  std::fill(col_hi_.begin(), col_hi_.end(), -INFINITY);
-  for (int ky = 0; ky < sub_h_; ++ky) {
-    const float* rx = sample_x_.data() + static_cast<size_t>(ky) * static_cast<size_t>(sub_w_);
-    const float* ry = sample_y_.data() + static_cast<size_t>(ky) * static_cast<size_t>(sub_w_);
-    f4 ylo = splat(INFINITY);
-    f4 yhi = splat(-INFINITY);
-    for (int kx = 0; kx < sub_w_; kx += 4) {
-      const f4 x = load4(rx + kx);
-      // Lanes past the row's end hold the next row's samples: leave them out of this row's y.
-      const f4 y = lanes_below[std::min(sub_w_ - kx, 4)] ? load4(ry + kx) : splat(NAN);
-      float* lo = col_lo_.data() + kx;
-      float* hi = col_hi_.data() + kx;
-      const f4 l = load4(lo);
-      const f4 h4 = load4(hi);
-      store4(lo, x < l ? x : l);
-      store4(hi, x > h4 ? x : h4);
-      ylo = y < ylo ? y : ylo;
-      yhi = y > yhi ? y : yhi;
+  // Per pixel from its pattern's column and row extents: rounding is monotone, so the least
+  // of x + o over the offsets o is x + (the least o), the same float as the least sample.
+  col_lo_.assign(static_cast<size_t>(sub_w_), INFINITY);
+  col_hi_.assign(static_cast<size_t>(sub_w_), -INFINITY);
+  row_lo_.assign(static_cast<size_t>(sub_h_), INFINITY);
+  row_hi_.assign(static_cast<size_t>(sub_h_), -INFINITY);
+  for (int py = 0; py < h; ++py) {
+    const float fy = static_cast<float>(region_.y0 + py);
+    float* rlo = row_lo_.data() + static_cast<size_t>(py * ys);
+    float* rhi = row_hi_.data() + static_cast<size_t>(py * ys);
+    for (int px = 0; px < w; ++px) {
+      const float fx = static_cast<float>(region_.x0 + px);
+      const size_t pt = static_cast<size_t>(pixel_pattern_[static_cast<size_t>(py * w + px)]);
+      const float* plx = pattern_col_lo_.data() + pt * static_cast<size_t>(xs);
+      const float* phx = pattern_col_hi_.data() + pt * static_cast<size_t>(xs);
+      float* clo = col_lo_.data() + static_cast<size_t>(px * xs);
+      float* chi = col_hi_.data() + static_cast<size_t>(px * xs);
+      for (int si = 0; si < xs; ++si) {
+        clo[si] = std::min(clo[si], fx + plx[si]);
+        chi[si] = std::max(chi[si], fx + phx[si]);
+      }
+      const float* ply = pattern_row_lo_.data() + pt * static_cast<size_t>(ys);
+      const float* phy = pattern_row_hi_.data() + pt * static_cast<size_t>(ys);
+      for (int sj = 0; sj < ys; ++sj) {
+        rlo[sj] = std::min(rlo[sj], fy + ply[sj]);
+        rhi[sj] = std::max(rhi[sj], fy + phy[sj]);
+      }
     }
-    row_lo_[static_cast<size_t>(ky)] = std::min(std::min(ylo[0], ylo[1]), std::min(ylo[2], ylo[3]));
-    row_hi_[static_cast<size_t>(ky)] = std::max(std::max(yhi[0], yhi[1]), std::max(yhi[2], yhi[3]));
   }
-  col_lo_.resize(static_cast<size_t>(sub_w_));
-  col_hi_.resize(static_cast<size_t>(sub_w_));
   for (size_t q = 1; q < col_hi_.size(); ++q) col_hi_[q] = std::max(col_hi_[q], col_hi_[q - 1]);
   for (size_t q = col_lo_.size(); q-- > 1;) col_lo_[q - 1] = std::min(col_lo_[q - 1], col_lo_[q]);
   for (size_t q = 1; q < row_hi_.size(); ++q) row_hi_[q] = std::max(row_hi_[q], row_hi_[q - 1]);

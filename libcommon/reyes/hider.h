@@ -165,6 +165,12 @@ class BucketHider {
   // Every pattern's sample offsets, x and y apart (pattern-major, then sample).
   std::vector<float> pattern_x_;
   std::vector<float> pattern_y_;
+  // Per pattern, the least and greatest x offset of each sub-cell column (pattern-major, then
+  // column) and y offset of each row.
+  std::vector<float> pattern_col_lo_;
+  std::vector<float> pattern_col_hi_;
+  std::vector<float> pattern_row_lo_;
+  std::vector<float> pattern_row_hi_;
   // The depth of each sample's nearest opaque fragment (+inf: none).
   std::vector<float> depth_;
   // resolved_ doubles as the opaque storage: an opaque fragment writes its final resolved
