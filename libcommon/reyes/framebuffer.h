@@ -153,10 +153,21 @@ class BucketRenderer {
 
  private:
   struct WeightEntry {
-    int sample;
+    uint32_t offset;  // of the sample's resolved values from its pixel's first (in floats)
     float weight;
   };
   void build_weights();
+  // Filters colour and opacity (the first 8 floats of sample_layout) of the K pixels (xs[k], y)
+  // of `hider`'s region into c[k] (8 floats each) and their weight sums into wsum[k], each
+  // pixel's terms added in the same order as for one pixel alone: the K sums are interleaved
+  // only to overlap their additions. For renders without AOVs.
+  template <int K>
+  void filter_color(const BucketHider& hider, const int* xs, int y, float (*c)[8],
+                    double* wsum) const;
+  // Writes pixel (x, y)'s framebuffer values from its filtered colour and opacity, AOVs
+  // (`aov`, null without AOVs) and weight sum, and its depth from its own samples.
+  void finish_pixel(const BucketHider& hider, int x, int y, const float* c, const float* aov,
+                    double wsum);
   void render_bucket(int bucket, RenderStats& local, BucketHider& hider);
 
   RenderSettings settings_;
@@ -173,6 +184,13 @@ class BucketRenderer {
   // pixel `offset` away; offsets run over (2·margin_y+1) × (2·margin_x+1), row-major.
   std::vector<std::vector<WeightEntry>> weights_;
   std::vector<double> weight_sums_;  // the sum of each list's weights
+  // Every weight is finite, so an empty sample's terms (weight · 0) are ±0 and can be left out
+  // of a sum (which starts at +0 and so is never −0) without changing a bit.
+  bool weights_finite_ = true;
+  // Moreover every pixel's weight sum is positive and large enough for its float inverse to be
+  // finite: a pixel whose whole neighbourhood is empty filters to exactly +0 in colour,
+  // opacity and AOVs.
+  bool empty_is_zero_ = false;
   RenderStats stats_;
 };
 

@@ -269,11 +269,45 @@ BucketHider::BucketHider(const HiderSettings& settings, const SamplePattern& pat
     pattern_x_[q] = pattern_.offsets(0)[2 * q];
     pattern_y_[q] = pattern_.offsets(0)[2 * q + 1];
   }
+  // Each pattern's smallest and largest x offset per sub-cell column and y offset per row.
+  const int xs = pattern_.xsamples();
+  const int ys = pattern_.ysamples();
+  const size_t patterns = static_cast<size_t>(pattern_.pattern_count());
+  pattern_col_lo_.assign(patterns * static_cast<size_t>(xs), INFINITY);
+  pattern_col_hi_.assign(patterns * static_cast<size_t>(xs), -INFINITY);
+  pattern_row_lo_.assign(patterns * static_cast<size_t>(ys), INFINITY);
+  pattern_row_hi_.assign(patterns * static_cast<size_t>(ys), -INFINITY);
+  for (size_t pt = 0; pt < patterns; ++pt) {
+    for (int sj = 0; sj < ys; ++sj) {
+      for (int si = 0; si < xs; ++si) {
+        const size_t q = pt * static_cast<size_t>(per_pixel_) + static_cast<size_t>(sj * xs + si);
+        const size_t c = pt * static_cast<size_t>(xs) + static_cast<size_t>(si);
+        const size_t r = pt * static_cast<size_t>(ys) + static_cast<size_t>(sj);
+        pattern_col_lo_[c] = std::min(pattern_col_lo_[c], pattern_x_[q]);
+        pattern_col_hi_[c] = std::max(pattern_col_hi_[c], pattern_x_[q]);
+        pattern_row_lo_[r] = std::min(pattern_row_lo_[r], pattern_y_[q]);
+        pattern_row_hi_[r] = std::max(pattern_row_hi_[r], pattern_y_[q]);
+      }
+    }
+  }
+  empty_.assign(static_cast<size_t>(per_pixel_) * static_cast<size_t>(stride_), 0.0f);
+  for (int s = 0; s < per_pixel_; ++s) {
+    empty_[static_cast<size_t>(s * stride_ + sample_layout::depth)] = FLT_MAX;
+  }
   reset(region);
 }
 
 void BucketHider::reset(PixelRect region) {
   region_ = region;
+  prepared_ = false;
+  fragments_.clear();
+  fragment_aovs_.clear();
+  stats_ = {};
+  peak_bytes_ = 0;
+}
+
+void BucketHider::prepare() {
+  prepared_ = true;
   const int w = region_.width();
   const int h = region_.height();
   const int xs = pattern_.xsamples();
@@ -285,8 +319,6 @@ void BucketHider::reset(PixelRect region) {
   const size_t stride = static_cast<size_t>(stride_);
   // Padded by 4 for the 4-wide loads at the end of the last row.
   depth_.assign(n + 4, INFINITY);
-  fragments_.clear();
-  fragment_aovs_.clear();
   pixel_pattern_.resize(pixels);
   size_t at = 0;
   for (int y = region_.y0; y < region_.y1; ++y) {
@@ -340,43 +372,39 @@ void BucketHider::reset(PixelRect region) {
   resolved_.resize(n * stride);
   // Monotone extents of the sample columns and rows (see col_hi_), which turn a bound into
   // exactly the sub-cell columns and rows that can hold a sample inside it.
-  row_lo_.resize(static_cast<size_t>(sub_h_));
-  row_hi_.resize(static_cast<size_t>(sub_h_));
-  // Four columns at a time (the arrays are padded; the padding is NaN, which the
-  // comparisons below never pick, and the extents' own padding is never read).
-  col_lo_.resize(static_cast<size_t>(sub_w_) + 4);
-  col_hi_.resize(static_cast<size_t>(sub_w_) + 4);
-  std::fill(col_lo_.begin(), col_lo_.end(), INFINITY);
-  std::fill(col_hi_.begin(), col_hi_.end(), -INFINITY);
-  for (int ky = 0; ky < sub_h_; ++ky) {
-    const float* rx = sample_x_.data() + static_cast<size_t>(ky) * static_cast<size_t>(sub_w_);
-    const float* ry = sample_y_.data() + static_cast<size_t>(ky) * static_cast<size_t>(sub_w_);
-    f4 ylo = splat(INFINITY);
-    f4 yhi = splat(-INFINITY);
-    for (int kx = 0; kx < sub_w_; kx += 4) {
-      const f4 x = load4(rx + kx);
-      // Lanes past the row's end hold the next row's samples: leave them out of this row's y.
-      const f4 y = lanes_below[std::min(sub_w_ - kx, 4)] ? load4(ry + kx) : splat(NAN);
-      float* lo = col_lo_.data() + kx;
-      float* hi = col_hi_.data() + kx;
-      const f4 l = load4(lo);
-      const f4 h4 = load4(hi);
-      store4(lo, x < l ? x : l);
-      store4(hi, x > h4 ? x : h4);
-      ylo = y < ylo ? y : ylo;
-      yhi = y > yhi ? y : yhi;
+  // Per pixel from its pattern's column and row extents: rounding is monotone, so the least
+  // of x + o over the offsets o is x + (the least o), the same float as the least sample.
+  col_lo_.assign(static_cast<size_t>(sub_w_), INFINITY);
+  col_hi_.assign(static_cast<size_t>(sub_w_), -INFINITY);
+  row_lo_.assign(static_cast<size_t>(sub_h_), INFINITY);
+  row_hi_.assign(static_cast<size_t>(sub_h_), -INFINITY);
+  for (int py = 0; py < h; ++py) {
+    const float fy = static_cast<float>(region_.y0 + py);
+    float* rlo = row_lo_.data() + static_cast<size_t>(py * ys);
+    float* rhi = row_hi_.data() + static_cast<size_t>(py * ys);
+    for (int px = 0; px < w; ++px) {
+      const float fx = static_cast<float>(region_.x0 + px);
+      const size_t pt = static_cast<size_t>(pixel_pattern_[static_cast<size_t>(py * w + px)]);
+      const float* plx = pattern_col_lo_.data() + pt * static_cast<size_t>(xs);
+      const float* phx = pattern_col_hi_.data() + pt * static_cast<size_t>(xs);
+      float* clo = col_lo_.data() + static_cast<size_t>(px * xs);
+      float* chi = col_hi_.data() + static_cast<size_t>(px * xs);
+      for (int si = 0; si < xs; ++si) {
+        clo[si] = std::min(clo[si], fx + plx[si]);
+        chi[si] = std::max(chi[si], fx + phx[si]);
+      }
+      const float* ply = pattern_row_lo_.data() + pt * static_cast<size_t>(ys);
+      const float* phy = pattern_row_hi_.data() + pt * static_cast<size_t>(ys);
+      for (int sj = 0; sj < ys; ++sj) {
+        rlo[sj] = std::min(rlo[sj], fy + ply[sj]);
+        rhi[sj] = std::max(rhi[sj], fy + phy[sj]);
+      }
     }
-    row_lo_[static_cast<size_t>(ky)] = std::min(std::min(ylo[0], ylo[1]), std::min(ylo[2], ylo[3]));
-    row_hi_[static_cast<size_t>(ky)] = std::max(std::max(yhi[0], yhi[1]), std::max(yhi[2], yhi[3]));
   }
-  col_lo_.resize(static_cast<size_t>(sub_w_));
-  col_hi_.resize(static_cast<size_t>(sub_w_));
   for (size_t q = 1; q < col_hi_.size(); ++q) col_hi_[q] = std::max(col_hi_[q], col_hi_[q - 1]);
   for (size_t q = col_lo_.size(); q-- > 1;) col_lo_[q - 1] = std::min(col_lo_[q - 1], col_lo_[q]);
   for (size_t q = 1; q < row_hi_.size(); ++q) row_hi_[q] = std::max(row_hi_[q], row_hi_[q - 1]);
   for (size_t q = row_lo_.size(); q-- > 1;) row_lo_[q - 1] = std::min(row_lo_[q - 1], row_lo_[q]);
-  stats_ = {};
-  peak_bytes_ = 0;
 }
 
 template <bool Aovs>
@@ -415,6 +443,7 @@ template <bool Aovs>
 
 void BucketHider::add(const ShadedGrid& grid, uint32_t sequence) {
   if (region_.empty()) return;
+  if (!prepared_) prepare();
   const bool smooth = grid.interpolation == ShadingInterpolation::smooth;
   if (aov_floats_ > 0) {
     smooth ? add_grid<true, true>(grid, sequence) : add_grid<false, true>(grid, sequence);
@@ -799,6 +828,33 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
   stats_.sample_hits += hits;
 }
 
+void BucketHider::mark_touched() {
+  const int w = region_.width();
+  touched_.assign(static_cast<size_t>(w) * static_cast<size_t>(region_.height()), 0);
+  any_touched_ = false;
+  if (!prepared_) return;
+  const int xs = pattern_.xsamples();
+  const int ys = pattern_.ysamples();
+  // An opaque fragment left its depth (finite) in depth_; the others are in fragments_.
+  const float* dz = depth_.data();
+  for (int ky = 0; ky < sub_h_; ++ky) {
+    uint8_t* touched_row = touched_.data() + static_cast<size_t>(ky / ys * w);
+    for (int px = 0; px < w; ++px, dz += xs) {
+      bool hit = false;
+      for (int si = 0; si < xs; ++si) hit |= dz[si] < INFINITY;
+      touched_row[px] |= static_cast<uint8_t>(hit);
+    }
+  }
+  const uint32_t sub_w = static_cast<uint32_t>(sub_w_);
+  for (const Fragment& f : fragments_) {
+    const uint32_t ky = f.sample / sub_w;
+    const uint32_t kx = f.sample % sub_w;
+    touched_[static_cast<size_t>(ky / static_cast<uint32_t>(ys)) * static_cast<size_t>(w) +
+             static_cast<size_t>(kx / static_cast<uint32_t>(xs))] = 1;
+  }
+  any_touched_ = std::find(touched_.begin(), touched_.end(), uint8_t{1}) != touched_.end();
+}
+
 void BucketHider::resolve() {
   // Fragments grouped by sample, front to back; equal depths in arrival order.
   std::sort(fragments_.begin(), fragments_.end(), [](const Fragment& a, const Fragment& b) {
@@ -811,27 +867,38 @@ void BucketHider::resolve() {
                  fragment_aovs_.capacity() + resolved_.capacity()) *
                     sizeof(float) +
                 (row_out_.capacity() + col_out_.capacity()) * sizeof(size_t) +
-                fragments_.capacity() * sizeof(Fragment) + pixel_pattern_.capacity() * sizeof(int);
+                fragments_.capacity() * sizeof(Fragment) + pixel_pattern_.capacity() * sizeof(int) +
+                touched_.capacity();
+  mark_touched();
+  if (!any_touched_) return;  // nothing was recorded: no fragments either
   // Opacity clamps to 1, so a threshold above 1 acts as 1: an opaque fragment reaches it.
   const float zt[3] = {std::min(settings_.zthreshold[0], 1.0f),
                        std::min(settings_.zthreshold[1], 1.0f),
                        std::min(settings_.zthreshold[2], 1.0f)};
   nearest_set_.resize(settings_.aovs.size());
   aov_value_.resize(static_cast<size_t>(aov_floats_));
-  // Samples no opaque fragment reached: empty (no colour, no opacity, depth FLT_MAX, AOVs 0)
-  // until the fragments below, if any, are composited over nothing.
+  // Samples of touched pixels no opaque fragment reached: empty (no colour, no opacity, depth
+  // FLT_MAX, AOVs 0) until the fragments below, if any, are composited over nothing. Untouched
+  // pixels are not written: resolved() and the filter know them empty.
   {
     const f4 head = {0, 0, 0, 0};
     const f4 tail = {0, 0, FLT_MAX, 0};
+    const int xs = pattern_.xsamples();
+    const int ys = pattern_.ysamples();
+    const int w = region_.width();
     const float* dz = depth_.data();
     for (int ky = 0; ky < sub_h_; ++ky) {
       float* out_row = resolved_.data() + row_out_[static_cast<size_t>(ky)];
-      for (int kx = 0; kx < sub_w_; ++kx, ++dz) {
-        if (*dz < INFINITY) continue;
-        float* r = out_row + col_out_[static_cast<size_t>(kx)];
-        store4(r, head);
-        store4(r + 4, tail);
-        std::fill(r + sample_layout::aovs, r + stride_, 0.0f);
+      const uint8_t* touched_row = touched_.data() + static_cast<size_t>(ky / ys * w);
+      for (int px = 0; px < w; ++px, dz += xs) {
+        if (touched_row[px] == 0) continue;
+        for (int si = 0; si < xs; ++si) {
+          if (dz[si] < INFINITY) continue;
+          float* r = out_row + col_out_[static_cast<size_t>(px * xs + si)];
+          store4(r, head);
+          store4(r + 4, tail);
+          if (aov_floats_ > 0) std::fill(r + sample_layout::aovs, r + stride_, 0.0f);
+        }
       }
     }
   }
