@@ -170,30 +170,170 @@ void Quadric::eval(float s, float t, Imath::V3f* P, Imath::V3f* dPds, Imath::V3f
   to_camera_.multDirMatrix(dv * sv, *dPdt);
 }
 
+namespace {
+
+// Imath's multVecMatrix and multDirMatrix, operation for operation (the same bits), with the
+// matrix in locals: through `this` every store into the output arrays could alias it and
+// force a reload per vertex.
+struct Xform {
+  explicit Xform(const Imath::M44f& m)
+      : m00(m[0][0]),
+        m01(m[0][1]),
+        m02(m[0][2]),
+        m03(m[0][3]),
+        m10(m[1][0]),
+        m11(m[1][1]),
+        m12(m[1][2]),
+        m13(m[1][3]),
+        m20(m[2][0]),
+        m21(m[2][1]),
+        m22(m[2][2]),
+        m23(m[2][3]),
+        m30(m[3][0]),
+        m31(m[3][1]),
+        m32(m[3][2]),
+        m33(m[3][3]) {}
+  float m00, m01, m02, m03, m10, m11, m12, m13, m20, m21, m22, m23, m30, m31, m32, m33;
+  void point(float x, float y, float z, float* ox, float* oy, float* oz) const {
+    const float a = x * m00 + y * m10 + z * m20 + m30;
+    const float b = x * m01 + y * m11 + z * m21 + m31;
+    const float c = x * m02 + y * m12 + z * m22 + m32;
+    const float w = x * m03 + y * m13 + z * m23 + m33;
+    *ox = a / w;
+    *oy = b / w;
+    *oz = c / w;
+  }
+  void dir(float x, float y, float z, float* ox, float* oy, float* oz) const {
+    *ox = x * m00 + y * m10 + z * m20;
+    *oy = x * m01 + y * m11 + z * m21;
+    *oz = x * m02 + y * m12 + z * m22;
+  }
+};
+
+// Per-column cosines and sines: on the stack for the usual grid sizes.
+class AngleTable {
+ public:
+  explicit AngleTable(size_t n) {
+    if (n > kInline) heap_.resize(2 * n);
+    cos_ = n > kInline ? heap_.data() : inline_.data();
+    sin_ = cos_ + n;
+  }
+  float* cos() { return cos_; }
+  float* sin() { return sin_; }
+
+ private:
+  static constexpr size_t kInline = 1024;
+  std::array<float, 2 * kInline> inline_;
+  std::vector<float> heap_;
+  float* cos_ = nullptr;
+  float* sin_ = nullptr;
+};
+
+// A row's results in components (x of P for every column, then y, ...) for up to kChunk
+// columns: the loops filling it vectorize, which three-float strides would prevent.
+constexpr size_t kChunk = 64;
+struct RowChunk {
+  float v[9][kChunk];
+  // Interleaves columns [0, n) into P, dPds, dPdt (three floats per vertex each).
+  void store(size_t n, float* __restrict P, float* __restrict ds, float* __restrict dt) const {
+    for (size_t i = 0; i < n; ++i) {
+      P[3 * i] = v[0][i];
+      P[3 * i + 1] = v[1][i];
+      P[3 * i + 2] = v[2][i];
+      ds[3 * i] = v[3][i];
+      ds[3 * i + 1] = v[4][i];
+      ds[3 * i + 2] = v[5][i];
+      dt[3 * i] = v[6][i];
+      dt[3 * i + 1] = v[7][i];
+      dt[3 * i + 2] = v[8][i];
+    }
+  }
+};
+
+// One row of a surface of revolution: the profile point (rho, z) and its v-derivative swept
+// through the columns' angles.
+void revolution_row(const Xform& x, size_t n, const float* cs, const float* sn, float rho, float z,
+                    float drho, float dz, float ku, float sv, float* P, float* ds, float* dt) {
+  RowChunk r;
+  for (size_t i0 = 0; i0 < n; i0 += kChunk) {
+    const size_t m = std::min(kChunk, n - i0);
+    for (size_t i = 0; i < m; ++i) {
+      const float c = cs[i0 + i], s = sn[i0 + i];
+      x.point(rho * c, rho * s, z, r.v[0] + i, r.v[1] + i, r.v[2] + i);
+      x.dir(-rho * s * ku, rho * c * ku, 0 * ku, r.v[3] + i, r.v[4] + i, r.v[5] + i);
+      x.dir(drho * c * sv, drho * s * sv, dz * sv, r.v[6] + i, r.v[7] + i, r.v[8] + i);
+    }
+    r.store(m, P + 3 * i0, ds + 3 * i0, dt + 3 * i0);
+  }
+}
+
+// One row of a hyperboloid: the segment point q and its direction d rotated by the columns'
+// angles, in eval()'s order of operations.
+void hyperboloid_row(const Xform& x, size_t n, const float* cs, const float* sn,
+                     const Imath::V3f& q, const Imath::V3f& d, float tmax, float su, float sv,
+                     float* P, float* ds, float* dt) {
+  const float qx = q.x, qy = q.y, qz = q.z, dx = d.x, dy = d.y, dz = d.z;
+  RowChunk r;
+  for (size_t i0 = 0; i0 < n; i0 += kChunk) {
+    const size_t m = std::min(kChunk, n - i0);
+    for (size_t i = 0; i < m; ++i) {
+      const float c = cs[i0 + i], s = sn[i0 + i];
+      x.point(qx * c - qy * s, qx * s + qy * c, qz, r.v[0] + i, r.v[1] + i, r.v[2] + i);
+      x.dir(tmax * (-qx * s - qy * c) * su, tmax * (qx * c - qy * s) * su, tmax * 0.0f * su,
+            r.v[3] + i, r.v[4] + i, r.v[5] + i);
+      x.dir((dx * c - dy * s) * sv, (dx * s + dy * c) * sv, dz * sv, r.v[6] + i, r.v[7] + i,
+            r.v[8] + i);
+    }
+    r.store(m, P + 3 * i0, ds + 3 * i0, dt + 3 * i0);
+  }
+}
+
+}  // namespace
+
 void Quadric::eval_grid(int nu, int nv, Imath::V3f* P, Imath::V3f* dPds, Imath::V3f* dPdt) const {
+  const float u0 = u0_, v0 = v0_;
+  const float su = u1_ - u0, sv = v1_ - v0;
+  const float tmax = thetamax_rad();
+  const Xform x(to_camera_);
+  const size_t columns = static_cast<size_t>(nu) + 1;
+  AngleTable angles(columns);
+  float* const cs = angles.cos();
+  float* const sn = angles.sin();
+  // Imath's Vec3 is three packed floats: rows are written through float pointers.
+  float* const p = &P[0].x;
+  float* const ds = &dPds[0].x;
+  float* const dt = &dPdt[0].x;
+  const size_t stride = 3 * columns;
   if (p_.kind == QuadricKind::hyperboloid) {
-    SurfacePrimitive::eval_grid(nu, nv, P, dPds, dPdt);
+    // Separable too, but with eval()'s own arithmetic (local s, then u, then the angle), so the
+    // grid holds exactly what eval() gives at each vertex.
+    for (size_t i = 0; i < columns; ++i) {
+      const float theta = (u0 + float(i) / float(nu) * su) * tmax;
+      cs[i] = std::cos(theta);
+      sn[i] = std::sin(theta);
+    }
+    const auto& a = p_.a;
+    const Imath::V3f p1(a[0], a[1], a[2]), p2(a[3], a[4], a[5]);
+    const Imath::V3f d = p2 - p1;
+    for (int j = 0; j <= nv; ++j) {
+      const Imath::V3f q = p1 + (v0 + float(j) / float(nv) * sv) * d;
+      const size_t row = static_cast<size_t>(j) * stride;
+      hyperboloid_row(x, columns, cs, sn, q, d, tmax, su, sv, p + row, ds + row, dt + row);
+    }
     return;
   }
   // Separable: the angle depends on the column only, the profile on the row only.
-  const float su = u1_ - u0_, sv = v1_ - v0_;
-  const float tmax = thetamax_rad();
-  std::vector<float> cs(static_cast<size_t>(nu + 1)), sn(cs.size());
-  for (int i = 0; i <= nu; ++i) {
-    const float theta = (u0_ + su * float(i) / float(nu)) * tmax;
-    cs[size_t(i)] = std::cos(theta);
-    sn[size_t(i)] = std::sin(theta);
+  for (size_t i = 0; i < columns; ++i) {
+    const float theta = (u0 + su * float(i) / float(nu)) * tmax;
+    cs[i] = std::cos(theta);
+    sn[i] = std::sin(theta);
   }
-  size_t k = 0;
+  const float ku = tmax * su;
   for (int j = 0; j <= nv; ++j) {
     float rho, z, drho, dz;
-    profile(v0_ + sv * float(j) / float(nv), &rho, &z, &drho, &dz);
-    for (int i = 0; i <= nu; ++i, ++k) {
-      const float c = cs[size_t(i)], s = sn[size_t(i)];
-      to_camera_.multVecMatrix(Imath::V3f(rho * c, rho * s, z), P[k]);
-      to_camera_.multDirMatrix(Imath::V3f(-rho * s, rho * c, 0) * (tmax * su), dPds[k]);
-      to_camera_.multDirMatrix(Imath::V3f(drho * c, drho * s, dz) * sv, dPdt[k]);
-    }
+    profile(v0 + sv * float(j) / float(nv), &rho, &z, &drho, &dz);
+    const size_t row = static_cast<size_t>(j) * stride;
+    revolution_row(x, columns, cs, sn, rho, z, drho, dz, ku, sv, p + row, ds + row, dt + row);
   }
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <limits>
 
 namespace geom {
 namespace {
@@ -11,20 +12,32 @@ constexpr int kSamples = 5;  // per direction, for the size estimate
 
 // In double: squared lengths of large geometry would overflow a float.
 // `ulps`: how many float epsilons of the coordinates a derivative must exceed to count.
-bool degenerate(const Imath::V3f& n, const Imath::V3f& a, const Imath::V3f& b, const Imath::V3f& p,
-                double ulps = 16) {
+// Written without early exits (every test is evaluated and the results or-ed), so the loop
+// over a grid in dice() stays free of unpredictable branches; the answer is the same.
+inline bool degenerate(const Imath::V3f& n, const Imath::V3f& a, const Imath::V3f& b,
+                       const Imath::V3f& p, double ulps = 16) {
   const double la = Imath::V3d(a).length2(), lb = Imath::V3d(b).length2(),
                ln = Imath::V3d(n).length2();
-  if (!(ln > 0) || !std::isfinite(ln)) return true;
+  // !(ln > 0) || !isfinite(ln): NaN fails both comparisons.
+  bool bad = !(ln > 0 && ln <= DBL_MAX);
   // A derivative no longer than the rounding of the position it was computed from is noise
   // (a collapsed row split by de Casteljau keeps differences of a few ulps): its cross product
   // points anywhere. Bézier derivatives are differences of control points, so the noise is a
   // few float epsilons of the coordinates' magnitude.
-  const double mag = std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
-  const double noise = ulps * FLT_EPSILON * mag;
-  if (la <= noise * noise || lb <= noise * noise) return true;
+  const float ax = std::fabs(p.x), ay = std::fabs(p.y), az = std::fabs(p.z);
+  // std::max's choice, NaN included: the first argument unless a later one is greater.
+  float m = ax;
+  m = m < ay ? ay : m;
+  m = m < az ? az : m;
+  const double noise = ulps * FLT_EPSILON * double(m);
+  const double noise2 = noise * noise;
+  bad |= la <= noise2;
+  bad |= lb <= noise2;
   // Parallel or one vanishing derivative: the cross product is mostly rounding noise.
-  return ln <= 1e-12 * la * lb || la <= 1e-14 * lb || lb <= 1e-14 * la;
+  bad |= ln <= 1e-12 * la * lb;
+  bad |= la <= 1e-14 * lb;
+  bad |= lb <= 1e-14 * la;
+  return bad;
 }
 
 }  // namespace
@@ -140,10 +153,7 @@ void SurfacePrimitive::split(const DiceContext& ctx,
   out.push_back(std::move(hi));
 }
 
-Imath::V3f SurfacePrimitive::normal_at(float s, float t, const Imath::V3f& P,
-                                       const Imath::V3f& dPds, const Imath::V3f& dPdt) const {
-  Imath::V3f n = dPds.cross(dPdt);
-  if (!degenerate(n, dPds, dPdt, P)) return n;
+Imath::V3f SurfacePrimitive::interior_normal(float s, float t) const {
   // A collapsed edge (sphere pole, cone apex, the teapot's lid): take the normal slightly
   // inside the piece, where the surface is regular, moving further in until the derivatives
   // stand well clear of rounding noise (256 ulps: the normal is then good to about 1 %); a
@@ -163,42 +173,81 @@ Imath::V3f SurfacePrimitive::normal_at(float s, float t, const Imath::V3f& P,
   return Imath::V3f(0, 0, -1);
 }
 
+namespace {
+
+// One row of the parameters: u, and s, t from the TextureCoordinates at (u, v).
+void param_row(int nu, float u0, float su, float v, const std::array<float, 8>& st,
+               float* __restrict gu, float* __restrict gs, float* __restrict gt) {
+  const float st0 = st[0], st1 = st[1], st2 = st[2], st3 = st[3], st4 = st[4], st5 = st[5],
+              st6 = st[6], st7 = st[7];
+  const float fnu = float(nu);
+  for (int i = 0; i <= nu; ++i) {
+    const float u = u0 + float(i) / fnu * su;
+    gu[i] = u;
+    const float w00 = (1 - u) * (1 - v), w10 = u * (1 - v), w01 = (1 - u) * v, w11 = u * v;
+    gs[i] = w00 * st0 + w10 * st2 + w01 * st4 + w11 * st6;
+    gt[i] = w00 * st1 + w10 * st3 + w01 * st5 + w11 * st7;
+  }
+}
+
+}  // namespace
+
 Grid SurfacePrimitive::dice(int nu, int nv) const {
   nu = std::max(nu, 1);
   nv = std::max(nv, 1);
   Grid g;
   g.resize(nu + 1, nv + 1);
   g.flip_orientation = shared_->flip_orientation;
-  const float su = u1_ - u0_, sv = v1_ - v0_;
+  // Locals, not members: the stores into the grid's float arrays could otherwise alias them
+  // and force a reload per vertex.
+  const float u0 = u0_, v0 = v0_;
+  const float su = u1_ - u0, sv = v1_ - v0;
   const float du = su / float(nu), dv = sv / float(nv);
+  const size_t usize = static_cast<size_t>(nu) + 1, n = g.size();
   // dPds, dPdt land in dPdu, dPdv and are rescaled to the primitive's (u, v) below.
   eval_grid(nu, nv, g.P.data(), g.dPdu.data(), g.dPdv.data());
   const float inv_su = su != 0 ? 1 / su : 1, inv_sv = sv != 0 ? 1 / sv : 1;
   const float sign = ((su < 0) != (sv < 0)) != shared_->flip_orientation ? -1.0f : 1.0f;
   const float nscale = sign * std::fabs(inv_su * inv_sv);
-  const auto& st = shared_->st;
-  for (int j = 0; j <= nv; ++j) {
-    const float t = float(j) / float(nv);
-    const float v = v0_ + t * sv;
-    for (int i = 0; i <= nu; ++i) {
-      const float s = float(i) / float(nu);
-      const size_t k = g.index(i, j);
-      const Imath::V3f ds = g.dPdu[k], dt = g.dPdv[k];
-      g.dPdu[k] = ds * inv_su;
-      g.dPdv[k] = dt * inv_sv;
-      const Imath::V3f n = normal_at(s, t, g.P[k], ds, dt) * nscale;
-      g.Ng[k] = n;
-      g.N[k] = n;
-      const float u = u0_ + s * su;
-      g.u[k] = u;
-      g.v[k] = v;
-      g.du[k] = du;
-      g.dv[k] = dv;
-      const float w00 = (1 - u) * (1 - v), w10 = u * (1 - v), w01 = (1 - u) * v, w11 = u * v;
-      g.s[k] = w00 * st[0] + w10 * st[2] + w01 * st[4] + w11 * st[6];
-      g.t[k] = w00 * st[1] + w10 * st[3] + w01 * st[5] + w11 * st[7];
+  // Ng = dPds × dPdt wherever that is sound; the few vertices where it is not (collapsed
+  // edges) are marked and get their normal from the interior afterwards.
+  Imath::V3f* const P = g.P.data();
+  Imath::V3f* const Ng = g.Ng.data();
+  Imath::V3f* const N = g.N.data();
+  Imath::V3f* const dPdu = g.dPdu.data();
+  Imath::V3f* const dPdv = g.dPdv.data();
+  bool any_degenerate = false;
+  for (size_t k = 0; k < n; ++k) {
+    const Imath::V3f c = dPdu[k].cross(dPdv[k]);
+    Ng[k] = c;
+    const bool bad = degenerate(c, dPdu[k], dPdv[k], P[k]);
+    // Marked by a NaN in N (overwritten below), so no separate array is needed.
+    N[k].x = bad ? std::numeric_limits<float>::quiet_NaN() : 0.0f;
+    any_degenerate |= bad;
+  }
+  if (any_degenerate) {
+    for (size_t k = 0; k < n; ++k) {
+      if (!std::isnan(N[k].x)) continue;
+      const size_t i = k % usize, j = k / usize;
+      Ng[k] = interior_normal(float(i) / float(nu), float(j) / float(nv));
     }
   }
+  for (size_t k = 0; k < n; ++k) {
+    const Imath::V3f m = Ng[k] * nscale;
+    Ng[k] = m;
+    N[k] = m;
+    dPdu[k] = dPdu[k] * inv_su;
+    dPdv[k] = dPdv[k] * inv_sv;
+  }
+  for (int j = 0; j <= nv; ++j) {
+    const float t = float(j) / float(nv);
+    const size_t row = static_cast<size_t>(j) * usize;
+    param_row(nu, u0, su, v0 + t * sv, shared_->st, g.u.data() + row, g.s.data() + row,
+              g.t.data() + row);
+    std::fill_n(g.v.data() + row, usize, v0 + t * sv);
+  }
+  std::fill(g.du.begin(), g.du.end(), du);
+  std::fill(g.dv.begin(), g.dv.end(), dv);
   fill_vars(g, nu, nv);
   return g;
 }

@@ -84,8 +84,9 @@ class SurfacePrimitive : public Primitive {
   Lattice lattice_;
 
  private:
-  Imath::V3f normal_at(float s, float t, const Imath::V3f& P, const Imath::V3f& dPds,
-                       const Imath::V3f& dPdt) const;
+  // The normal at local (s, t) where dPds × dPdt is degenerate there: taken further inside
+  // the piece, else fallback_normal(), else facing the camera.
+  Imath::V3f interior_normal(float s, float t) const;
   void fill_vars(Grid& grid, int nu, int nv) const;
 
  protected:
