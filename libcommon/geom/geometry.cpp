@@ -64,8 +64,16 @@ void dice_rates(const RasterSize& size, const DiceContext& ctx, int* nu, int* nv
 }
 
 Decision decide(const Primitive& prim, const DiceContext& ctx) {
+  return decide(prim, ctx, nullptr);
+}
+
+Decision decide(const Primitive& prim, const DiceContext& ctx, Measure* measured) {
   Decision d;
-  const Imath::Box3f box = prim.bound();
+  Measure local;
+  Measure& m = measured ? *measured : local;
+  m = Measure{};
+  m.bound = prim.bound();
+  const Imath::Box3f& box = m.bound;
   if (outside_frustum(box, ctx)) return d;
   if (prim.always_split()) {
     d.action = Action::split;
@@ -83,7 +91,9 @@ Decision decide(const Primitive& prim, const DiceContext& ctx) {
     d.action = Action::dice;
     return d;
   }
-  dice_rates(prim.estimate(ctx), ctx, &d.nu, &d.nv);
+  m.size = prim.estimate(ctx);
+  m.has_size = true;
+  dice_rates(m.size, ctx, &d.nu, &d.nv);
   int min_nu = 1, min_nv = 1;
   prim.minimum_rates(&min_nu, &min_nv);
   d.nu = std::max(d.nu, min_nu);
@@ -108,32 +118,47 @@ namespace {
 struct Leaf {
   const Primitive* prim;
   Decision decision;
+  Imath::Box3f bound;
 };
 
-// Depth first, lower halves first. Only the pieces to dice are kept (in `owned`); split and
-// culled pieces are freed as soon as their children are done. True when `prim` is a leaf.
-bool collect(const Primitive& prim, const DiceContext& ctx,
-             std::vector<std::unique_ptr<Primitive>>& owned, std::vector<Leaf>& leaves,
-             RefineStats& st) {
-  const Decision d = decide(prim, ctx);
-  switch (d.action) {
-    case Action::cull:
-      ++st.culled;
-      return false;
-    case Action::split: {
-      ++st.splits;
-      std::vector<std::unique_ptr<Primitive>> pieces;
-      prim.split(ctx, pieces);
-      for (auto& piece : pieces)
-        if (collect(*piece, ctx, owned, leaves, st)) owned.push_back(std::move(piece));
-      return false;
+// The walk's state: the vector of pieces of each depth is kept and reused (cleared), so a
+// split costs no vector allocation once the walk has been that deep.
+struct Collector {
+  const DiceContext& ctx;
+  std::vector<std::unique_ptr<Primitive>>& owned;
+  std::vector<Leaf>& leaves;
+  RefineStats& st;
+  std::vector<std::vector<std::unique_ptr<Primitive>>> levels;
+
+  // Depth first, lower halves first. Only the pieces to dice are kept (in `owned`); split and
+  // culled pieces are freed as soon as their children are done. True when `prim` is a leaf.
+  bool collect(const Primitive& prim, size_t level) {
+    Measure m;
+    const Decision d = decide(prim, ctx, &m);
+    switch (d.action) {
+      case Action::cull:
+        ++st.culled;
+        return false;
+      case Action::split: {
+        ++st.splits;
+        if (levels.size() <= level) levels.resize(level + 1);
+        // Taken out while the children run (they may grow `levels`), put back afterwards.
+        std::vector<std::unique_ptr<Primitive>> pieces = std::move(levels[level]);
+        pieces.clear();
+        prim.split_measured(ctx, m, pieces);
+        for (auto& piece : pieces)
+          if (collect(*piece, level + 1)) owned.push_back(std::move(piece));
+        pieces.clear();
+        levels[level] = std::move(pieces);
+        return false;
+      }
+      case Action::dice:
+        leaves.push_back(Leaf{&prim, d, m.bound});
+        return true;
     }
-    case Action::dice:
-      leaves.push_back(Leaf{&prim, d});
-      return true;
+    return false;
   }
-  return false;
-}
+};
 
 int nearest_pow2(int n) {
   // Nearest in log scale: 2^k when n < 2^k·√2.
@@ -174,7 +199,7 @@ RefinePlan plan_refinement(const Primitive& prim, const DiceContext& ctx, Refine
   RefineStats& st = stats ? *stats : local;
   RefinePlan plan;
   std::vector<Leaf> leaves;
-  collect(prim, ctx, plan.owned_, leaves, st);
+  Collector{ctx, plan.owned_, leaves, st, {}}.collect(prim, 0);
   std::vector<StitchPiece> pieces;
   plan.piece_of_.assign(leaves.size(), SIZE_MAX);
   plan.leaves.reserve(leaves.size());
@@ -184,7 +209,7 @@ RefinePlan plan_refinement(const Primitive& prim, const DiceContext& ctx, Refine
       plan.piece_of_[k] = pieces.size();
       pieces.push_back(StitchPiece{s, leaves[k].decision.nu, leaves[k].decision.nv});
     }
-    plan.leaves.push_back(RefinePlan::Leaf{leaves[k].prim, leaves[k].decision});
+    plan.leaves.push_back(RefinePlan::Leaf{leaves[k].prim, leaves[k].decision, leaves[k].bound});
   }
   // Seams are stitched only for one closed surface; a group's parts (a periodic PatchMesh) are
   // stitched between each other but not across the mesh's wrap.

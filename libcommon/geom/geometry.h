@@ -43,6 +43,14 @@ struct RasterSize {
   float lv = 0;
 };
 
+// What decide() measured of a primitive: its bound, and its raster size when that was taken
+// (decide() skips it for pieces culled or crossing the near plane).
+struct Measure {
+  Imath::Box3f bound;
+  bool has_size = false;
+  RasterSize size;
+};
+
 class Primitive {
  public:
   virtual ~Primitive() = default;
@@ -55,6 +63,14 @@ class Primitive {
   // Appends two or more primitives that together cover exactly this one.
   virtual void split(const DiceContext& ctx,
                      std::vector<std::unique_ptr<Primitive>>& out) const = 0;
+  // split() for a caller that has just measured this primitive: `m` holds bound() and, when
+  // m.has_size, estimate(ctx). Appends exactly the pieces split() would; primitives that
+  // measure themselves again cost nothing more than split().
+  virtual void split_measured(const DiceContext& ctx, const Measure& m,
+                              std::vector<std::unique_ptr<Primitive>>& out) const {
+    (void)m;
+    split(ctx, out);
+  }
   // A grid of (nu + 1) × (nv + 1) vertices, nu × nv micropolygons, nu, nv >= 1.
   virtual Grid dice(int nu, int nv) const = 0;
   // True for a group of primitives (a PatchMesh's patches): never diced as a whole, always
@@ -104,6 +120,8 @@ void dice_rates(const RasterSize& size, const DiceContext& ctx, int* nu, int* nv
 // estimate of more than ctx.grid_size micropolygons → split (until ctx.max_split_depth); otherwise
 // dice.
 Decision decide(const Primitive& prim, const DiceContext& ctx);
+// decide(), also handing back what it measured (for split_measured()).
+Decision decide(const Primitive& prim, const DiceContext& ctx, Measure* measured);
 
 struct RefineStats {
   size_t culled = 0;
@@ -135,7 +153,8 @@ class Stitcher;
 struct RefinePlan {
   struct Leaf {
     const Primitive* prim = nullptr;
-    Decision decision;  // action dice, with the rates actually used
+    Decision decision;   // action dice, with the rates actually used
+    Imath::Box3f bound;  // prim->bound(), as decide() took it
   };
   std::vector<Leaf> leaves;  // depth first, lower halves first (refine()'s order)
 

@@ -161,6 +161,28 @@ void Quadric::eval_object(float u, float v, Imath::V3f* P, Imath::V3f* dPdu,
   *dPdv = Imath::V3f(drho * c, drho * s, dz);
 }
 
+Imath::V3f Quadric::position(float s, float t) const {
+  // eval() without the derivatives, operation for operation.
+  const float su = u1_ - u0_, sv = v1_ - v0_;
+  const float u = u0_ + s * su, v = v0_ + t * sv;
+  const float theta = u * thetamax_rad();
+  const float c = std::cos(theta), sn = std::sin(theta);
+  Imath::V3f p;
+  if (p_.kind == QuadricKind::hyperboloid) {
+    const auto& a = p_.a;
+    const Imath::V3f p1(a[0], a[1], a[2]), p2(a[3], a[4], a[5]);
+    const Imath::V3f q = p1 + v * (p2 - p1);
+    p = Imath::V3f(q.x * c - q.y * sn, q.x * sn + q.y * c, q.z);
+  } else {
+    float rho, z, drho, dz;
+    profile(v, &rho, &z, &drho, &dz);
+    p = Imath::V3f(rho * c, rho * sn, z);
+  }
+  Imath::V3f out;
+  to_camera_.multVecMatrix(p, out);
+  return out;
+}
+
 void Quadric::eval(float s, float t, Imath::V3f* P, Imath::V3f* dPds, Imath::V3f* dPdt) const {
   const float su = u1_ - u0_, sv = v1_ - v0_;
   Imath::V3f p, du, dv;
@@ -366,14 +388,18 @@ Imath::Box3f Quadric::bound() const {
     a0 += std::min(al0, al1);
     a1 += std::max(al0, al1);
   } else {
-    std::vector<float> vs = {v0_, v1_};
-    std::vector<float> extra_rho, extra_z;  // profile points given directly
+    // The ends, a sphere's equator and at most five torus quarter angles (no heap: a bound is
+    // taken for every piece).
+    std::array<float, 8> vs{v0_, v1_};
+    size_t nvs = 2;
+    std::array<float, 4> extra_rho, extra_z;  // profile points given directly
+    size_t nextra = 0;
     const float lo = std::min(v0_, v1_), hi = std::max(v0_, v1_);
     auto critical = [&](float phi) {
       const float dphi = phi1_ - phi0_;
       if (dphi == 0) return;
       const float v = (phi - phi0_) / dphi;
-      if (v > lo && v < hi) vs.push_back(v);
+      if (v > lo && v < hi && nvs < vs.size()) vs[nvs++] = v;
     };
     if (p_.kind == QuadricKind::sphere) critical(0);
     if (p_.kind == QuadricKind::torus) {
@@ -385,8 +411,9 @@ Imath::Box3f Quadric::bound() const {
         for (int k = 0; k < 4; ++k) {
           const float phi = float(k) * quarter;
           const float rho = p_.a[0] + p_.a[1] * std::cos(phi), z = p_.a[1] * std::sin(phi);
-          extra_rho.push_back(rho);
-          extra_z.push_back(z);
+          extra_rho[nextra] = rho;
+          extra_z[nextra] = z;
+          ++nextra;
         }
       } else {
         const double first = std::ceil(double(f0) / quarter);
@@ -395,7 +422,8 @@ Imath::Box3f Quadric::bound() const {
       }
     }
     bool first = true;
-    for (float v : vs) {
+    for (size_t n = 0; n < nvs; ++n) {
+      const float v = vs[n];
       float rho, z, drho, dz;
       profile(v, &rho, &z, &drho, &dz);
       if (first) {
@@ -408,7 +436,7 @@ Imath::Box3f Quadric::bound() const {
       z0 = std::min(z0, z);
       z1 = std::max(z1, z);
     }
-    for (size_t k = 0; k < extra_rho.size(); ++k) {
+    for (size_t k = 0; k < nextra; ++k) {
       r0 = std::min(r0, extra_rho[k]);
       r1 = std::max(r1, extra_rho[k]);
       z0 = std::min(z0, extra_z[k]);

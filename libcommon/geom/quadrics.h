@@ -31,6 +31,7 @@ class Quadric final : public SurfacePrimitive {
 
   Imath::Box3f bound() const override;
   void eval(float s, float t, Imath::V3f* P, Imath::V3f* dPds, Imath::V3f* dPdt) const override;
+  Imath::V3f position(float s, float t) const override;  // eval()'s P, without derivatives
   void eval_grid(int nu, int nv, Imath::V3f* P, Imath::V3f* dPds, Imath::V3f* dPdt) const override;
   // One micropolygon per quarter turn of the piece's sweep (and of a sphere's or torus's
   // profile angle), so a coarse dicing is still a solid, never a flat sliver.

@@ -81,11 +81,23 @@ size_t Stitcher::stitch_edge(size_t k, Grid& grid, bool u_line, int64_t line, in
   if (n < 1 || (a1 - a0) % n != 0 || across.empty()) return 0;
   const int64_t spacing = (a1 - a0) / n;
   size_t moved = 0;
+  // Consecutive vertices share their neighbour's vertices (the end of one segment starts the
+  // next; a segment holds several finer vertices when the rates differ by more than two), so
+  // the last two positions evaluated are kept: the same call, the same bits.
+  struct Cached {
+    uint32_t piece = UINT32_MAX;
+    int64_t a = 0;
+    Imath::V3f p{0, 0, 0};
+  };
+  Cached cache[2];
+  int next_slot = 0;
+  // The neighbour whose range holds `a`: the last one starting at or before it. `a` grows
+  // with j, so that one is found by walking the sorted list once, not searched per vertex.
+  auto it = std::upper_bound(across.begin(), across.end(), a0,
+                             [](int64_t v, const Edge& e) { return v < e.a0; });
   for (int j = 0; j <= n; ++j) {
     const int64_t a = a0 + j * spacing;
-    // The neighbour whose range holds `a`: the last one starting at or before it.
-    auto it = std::upper_bound(across.begin(), across.end(), a,
-                               [](int64_t v, const Edge& e) { return v < e.a0; });
+    while (it != across.end() && it->a0 <= a) ++it;
     if (it == across.begin()) continue;
     const Edge& e = *(it - 1);
     if (e.piece == k || e.spacing <= spacing || a > e.a1) continue;
@@ -99,8 +111,16 @@ size_t Stitcher::stitch_edge(size_t k, Grid& grid, bool u_line, int64_t line, in
     const float fixed_local = line == f0 ? 0.0f : 1.0f;
     const float ta = static_cast<float>(double(aa - n0) / double(n1 - n0));
     const float tb = static_cast<float>(double(ab - n0) / double(n1 - n0));
-    const Imath::V3f pa = u_line ? nb.position(fixed_local, ta) : nb.position(ta, fixed_local);
-    const Imath::V3f pb = u_line ? nb.position(fixed_local, tb) : nb.position(tb, fixed_local);
+    auto at = [&](int64_t lattice, float t) {
+      for (const Cached& c : cache)
+        if (c.piece == e.piece && c.a == lattice) return c.p;
+      const Imath::V3f pos = u_line ? nb.position(fixed_local, t) : nb.position(t, fixed_local);
+      cache[next_slot] = Cached{e.piece, lattice, pos};
+      next_slot ^= 1;
+      return pos;
+    };
+    const Imath::V3f pa = at(aa, ta);
+    const Imath::V3f pb = at(ab, tb);
     const float w = static_cast<float>(double(a - aa) / double(ab - aa));
     const size_t idx = u_line ? grid.index(fixed, j) : grid.index(j, fixed);
     grid.P[idx] = pa + (pb - pa) * w;

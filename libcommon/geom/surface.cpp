@@ -110,7 +110,14 @@ RasterSize SurfacePrimitive::estimate(const DiceContext& ctx) const {
 
 void SurfacePrimitive::split(const DiceContext& ctx,
                              std::vector<std::unique_ptr<Primitive>>& out) const {
-  const Imath::Box3f box = bound();
+  Measure m;
+  m.bound = bound();
+  split_measured(ctx, m, out);
+}
+
+void SurfacePrimitive::split_measured(const DiceContext& ctx, const Measure& m,
+                                      std::vector<std::unique_ptr<Primitive>>& out) const {
+  const Imath::Box3f& box = m.bound;
   const bool crossing = ctx.perspective && box.min.z < ctx.near;
   // Halve the direction that is longer on screen; across the eye plane, where raster sizes
   // mean nothing, the one longer in camera space.
@@ -123,7 +130,7 @@ void SurfacePrimitive::split(const DiceContext& ctx,
                             (position(f, 0.5f) - position(f, 0)).length());
     }
   } else {
-    RasterSize r = estimate(ctx);
+    const RasterSize r = m.has_size ? m.size : estimate(ctx);
     lu = r.lu;
     lv = r.lv;
   }

@@ -34,6 +34,8 @@ class SurfacePrimitive : public Primitive {
  public:
   RasterSize estimate(const DiceContext& ctx) const final;
   void split(const DiceContext& ctx, std::vector<std::unique_ptr<Primitive>>& out) const final;
+  void split_measured(const DiceContext& ctx, const Measure& m,
+                      std::vector<std::unique_ptr<Primitive>>& out) const final;
   Grid dice(int nu, int nv) const final;
 
   // The piece's rectangle on an integer lattice: the original primitive (or its cell of a patch
