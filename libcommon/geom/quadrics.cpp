@@ -256,12 +256,15 @@ class AngleTable {
 constexpr size_t kChunk = 64;
 struct RowChunk {
   float v[9][kChunk];
-  // Interleaves columns [0, n) into P, dPds, dPdt (three floats per vertex each).
+  // Interleaves columns [0, n) into P, dPds, dPdt (three floats per vertex each); only P
+  // without kDerivs.
+  template <bool kDerivs>
   void store(size_t n, float* __restrict P, float* __restrict ds, float* __restrict dt) const {
     for (size_t i = 0; i < n; ++i) {
       P[3 * i] = v[0][i];
       P[3 * i + 1] = v[1][i];
       P[3 * i + 2] = v[2][i];
+      if (!kDerivs) continue;
       ds[3 * i] = v[3][i];
       ds[3 * i + 1] = v[4][i];
       ds[3 * i + 2] = v[5][i];
@@ -273,7 +276,8 @@ struct RowChunk {
 };
 
 // One row of a surface of revolution: the profile point (rho, z) and its v-derivative swept
-// through the columns' angles.
+// through the columns' angles (positions only without kDerivs).
+template <bool kDerivs>
 void revolution_row(const Xform& x, size_t n, const float* cs, const float* sn, float rho, float z,
                     float drho, float dz, float ku, float sv, float* P, float* ds, float* dt) {
   RowChunk r;
@@ -282,15 +286,17 @@ void revolution_row(const Xform& x, size_t n, const float* cs, const float* sn, 
     for (size_t i = 0; i < m; ++i) {
       const float c = cs[i0 + i], s = sn[i0 + i];
       x.point(rho * c, rho * s, z, r.v[0] + i, r.v[1] + i, r.v[2] + i);
+      if (!kDerivs) continue;
       x.dir(-rho * s * ku, rho * c * ku, 0 * ku, r.v[3] + i, r.v[4] + i, r.v[5] + i);
       x.dir(drho * c * sv, drho * s * sv, dz * sv, r.v[6] + i, r.v[7] + i, r.v[8] + i);
     }
-    r.store(m, P + 3 * i0, ds + 3 * i0, dt + 3 * i0);
+    r.store<kDerivs>(m, P + 3 * i0, ds + 3 * i0, dt + 3 * i0);
   }
 }
 
 // One row of a hyperboloid: the segment point q and its direction d rotated by the columns'
-// angles, in eval()'s order of operations.
+// angles, in eval()'s order of operations (positions only without kDerivs).
+template <bool kDerivs>
 void hyperboloid_row(const Xform& x, size_t n, const float* cs, const float* sn,
                      const Imath::V3f& q, const Imath::V3f& d, float tmax, float su, float sv,
                      float* P, float* ds, float* dt) {
@@ -301,18 +307,28 @@ void hyperboloid_row(const Xform& x, size_t n, const float* cs, const float* sn,
     for (size_t i = 0; i < m; ++i) {
       const float c = cs[i0 + i], s = sn[i0 + i];
       x.point(qx * c - qy * s, qx * s + qy * c, qz, r.v[0] + i, r.v[1] + i, r.v[2] + i);
+      if (!kDerivs) continue;
       x.dir(tmax * (-qx * s - qy * c) * su, tmax * (qx * c - qy * s) * su, tmax * 0.0f * su,
             r.v[3] + i, r.v[4] + i, r.v[5] + i);
       x.dir((dx * c - dy * s) * sv, (dx * s + dy * c) * sv, dz * sv, r.v[6] + i, r.v[7] + i,
             r.v[8] + i);
     }
-    r.store(m, P + 3 * i0, ds + 3 * i0, dt + 3 * i0);
+    r.store<kDerivs>(m, P + 3 * i0, ds + 3 * i0, dt + 3 * i0);
   }
 }
 
 }  // namespace
 
 void Quadric::eval_grid(int nu, int nv, Imath::V3f* P, Imath::V3f* dPds, Imath::V3f* dPdt) const {
+  grid(nu, nv, P, dPds, dPdt);
+}
+
+void Quadric::position_grid(int nu, int nv, Imath::V3f* P) const {
+  grid(nu, nv, P, nullptr, nullptr);
+}
+
+void Quadric::grid(int nu, int nv, Imath::V3f* P, Imath::V3f* dPds, Imath::V3f* dPdt) const {
+  const bool derivs = dPds != nullptr;
   const float u0 = u0_, v0 = v0_;
   const float su = u1_ - u0, sv = v1_ - v0;
   const float tmax = thetamax_rad();
@@ -323,8 +339,8 @@ void Quadric::eval_grid(int nu, int nv, Imath::V3f* P, Imath::V3f* dPds, Imath::
   float* const sn = angles.sin();
   // Imath's Vec3 is three packed floats: rows are written through float pointers.
   float* const p = &P[0].x;
-  float* const ds = &dPds[0].x;
-  float* const dt = &dPdt[0].x;
+  float* const ds = derivs ? &dPds[0].x : nullptr;
+  float* const dt = derivs ? &dPdt[0].x : nullptr;
   const size_t stride = 3 * columns;
   if (p_.kind == QuadricKind::hyperboloid) {
     // Separable too, but with eval()'s own arithmetic (local s, then u, then the angle), so the
@@ -340,7 +356,10 @@ void Quadric::eval_grid(int nu, int nv, Imath::V3f* P, Imath::V3f* dPds, Imath::
     for (int j = 0; j <= nv; ++j) {
       const Imath::V3f q = p1 + (v0 + float(j) / float(nv) * sv) * d;
       const size_t row = static_cast<size_t>(j) * stride;
-      hyperboloid_row(x, columns, cs, sn, q, d, tmax, su, sv, p + row, ds + row, dt + row);
+      if (derivs)
+        hyperboloid_row<true>(x, columns, cs, sn, q, d, tmax, su, sv, p + row, ds + row, dt + row);
+      else
+        hyperboloid_row<false>(x, columns, cs, sn, q, d, tmax, su, sv, p + row, nullptr, nullptr);
     }
     return;
   }
@@ -355,7 +374,12 @@ void Quadric::eval_grid(int nu, int nv, Imath::V3f* P, Imath::V3f* dPds, Imath::
     float rho, z, drho, dz;
     profile(v0 + sv * float(j) / float(nv), &rho, &z, &drho, &dz);
     const size_t row = static_cast<size_t>(j) * stride;
-    revolution_row(x, columns, cs, sn, rho, z, drho, dz, ku, sv, p + row, ds + row, dt + row);
+    if (derivs)
+      revolution_row<true>(x, columns, cs, sn, rho, z, drho, dz, ku, sv, p + row, ds + row,
+                           dt + row);
+    else
+      revolution_row<false>(x, columns, cs, sn, rho, z, drho, dz, ku, sv, p + row, nullptr,
+                            nullptr);
   }
 }
 

@@ -33,6 +33,7 @@ class Quadric final : public SurfacePrimitive {
   void eval(float s, float t, Imath::V3f* P, Imath::V3f* dPds, Imath::V3f* dPdt) const override;
   Imath::V3f position(float s, float t) const override;  // eval()'s P, without derivatives
   void eval_grid(int nu, int nv, Imath::V3f* P, Imath::V3f* dPds, Imath::V3f* dPdt) const override;
+  void position_grid(int nu, int nv, Imath::V3f* P) const override;
   // One micropolygon per quarter turn of the piece's sweep (and of a sphere's or torus's
   // profile angle), so a coarse dicing is still a solid, never a flat sliver.
   void minimum_rates(int* nu, int* nv) const override;
@@ -43,6 +44,8 @@ class Quadric final : public SurfacePrimitive {
  private:
   std::unique_ptr<SurfacePrimitive> clone() const override;
   void split_geometry(bool, SurfacePrimitive&, SurfacePrimitive&) const override {}
+  // eval_grid(), or only P when dPds is null (the same P either way).
+  void grid(int nu, int nv, Imath::V3f* P, Imath::V3f* dPds, Imath::V3f* dPdt) const;
   // (radius from the axis, z) of the profile at v, and d/dv of both.
   void profile(float v, float* rho, float* z, float* drho, float* dz) const;
   // The sweep thetamax in radians.

@@ -36,6 +36,48 @@ Stitcher::Stitcher(std::vector<StitchPiece> pieces, const SurfacePrimitive::Latt
       std::sort(l.starts.begin(), l.starts.end(), by_start);
       std::sort(l.ends.begin(), l.ends.end(), by_start);
     }
+  // Each edge meets the pieces on the other side of its line: those ending where it starts and
+  // starting where it ends; on a closed surface's seam also those at the opposite boundary.
+  // Looked up here, once, so that stitching (per grid, later, from any thread) walks no map;
+  // a list is kept only when some edge on it could make a vertex move (a coarser neighbour
+  // overlapping the side), so most sides cost nothing when their grid is stitched.
+  sides_.resize(pieces_.size());
+  for (size_t k = 0; k < pieces_.size(); ++k) {
+    const SurfacePrimitive::Lattice& l = pieces_[k].piece->lattice();
+    auto find = [&](size_t slot, bool u_line, int64_t line, bool at_start) {
+      const Lines& lines = u_line ? u_lines_ : v_lines_;
+      const int64_t lo = u_line ? extent_.u0 : extent_.v0, hi = u_line ? extent_.u1 : extent_.v1;
+      const bool closed = u_line ? closed_u_ : closed_v_;
+      auto keep = [&](const std::vector<Edge>* e) {
+        return e && may_move(k, u_line, *e) ? e : nullptr;
+      };
+      sides_[k][2 * slot] = keep(side(lines, line, !at_start));
+      if (closed && at_start && line == lo) sides_[k][2 * slot + 1] = keep(side(lines, hi, false));
+      if (closed && !at_start && line == hi) sides_[k][2 * slot + 1] = keep(side(lines, lo, true));
+    };
+    find(0, true, l.u0, true);
+    find(1, true, l.u1, false);
+    find(2, false, l.v0, true);
+    find(3, false, l.v1, false);
+  }
+}
+
+bool Stitcher::may_move(size_t k, bool u_line, const std::vector<Edge>& across) const {
+  const StitchPiece& p = pieces_[k];
+  const SurfacePrimitive::Lattice& l = p.piece->lattice();
+  const int64_t a0 = u_line ? l.v0 : l.u0, a1 = u_line ? l.v1 : l.u1;
+  const int n = u_line ? p.nv : p.nu;
+  // stitch_edge()'s own early exits.
+  if (n < 1 || (a1 - a0) % n != 0 || across.empty()) return false;
+  const int64_t spacing = (a1 - a0) / n;
+  // Every neighbour stitch_edge() can pick for a vertex in [a0, a1] starts at or before a1,
+  // ends at or after a0, and is at or after the last one starting at or before a0.
+  auto it = std::upper_bound(across.begin(), across.end(), a0,
+                             [](int64_t v, const Edge& e) { return v < e.a0; });
+  if (it != across.begin()) --it;
+  for (; it != across.end() && it->a0 <= a1; ++it)
+    if (it->piece != k && it->spacing > spacing && it->a1 >= a0) return true;
+  return false;
 }
 
 const std::vector<Stitcher::Edge>* Stitcher::side(const Lines& lines, int64_t line,
@@ -48,32 +90,22 @@ const std::vector<Stitcher::Edge>* Stitcher::side(const Lines& lines, int64_t li
 size_t Stitcher::stitch(size_t k, Grid& grid) const {
   const StitchPiece& p = pieces_[k];
   if (grid.usize != p.nu + 1 || grid.vsize != p.nv + 1) return 0;
-  const SurfacePrimitive::Lattice& l = p.piece->lattice();
   size_t moved = 0;
-  // Each edge meets the pieces on the other side of its line: those ending where it starts and
-  // starting where it ends; on a closed surface's seam also those at the opposite boundary.
-  auto run = [&](bool u_line, int64_t line, int fixed, bool at_start) {
-    const Lines& lines = u_line ? u_lines_ : v_lines_;
-    const int64_t lo = u_line ? extent_.u0 : extent_.v0, hi = u_line ? extent_.u1 : extent_.v1;
-    if (const auto* e = side(lines, line, !at_start))
-      moved += stitch_edge(k, grid, u_line, line, fixed, *e);
-    const bool closed = u_line ? closed_u_ : closed_v_;
-    if (closed && at_start && line == lo)
-      if (const auto* e = side(lines, hi, false))
-        moved += stitch_edge(k, grid, u_line, hi, fixed, *e);
-    if (closed && !at_start && line == hi)
-      if (const auto* e = side(lines, lo, true))
-        moved += stitch_edge(k, grid, u_line, lo, fixed, *e);
-  };
-  run(true, l.u0, 0, true);
-  run(true, l.u1, p.nu, false);
-  run(false, l.v0, 0, true);
-  run(false, l.v1, p.nv, false);
+  // The sides in the constructor's order (u0, u1, v0, v1; each its own line, then the seam):
+  // corners are moved by the later side.
+  const std::array<const std::vector<Edge>*, 8>& lists = sides_[k];
+  const int fixed[4] = {0, p.nu, 0, p.nv};
+  for (size_t slot = 0; slot < 4; ++slot) {
+    const bool u_line = slot < 2, at_start = slot % 2 == 0;
+    for (size_t n = 0; n < 2; ++n)
+      if (const auto* e = lists[2 * slot + n])
+        moved += stitch_edge(k, grid, u_line, fixed[slot], *e, !at_start);
+  }
   return moved;
 }
 
-size_t Stitcher::stitch_edge(size_t k, Grid& grid, bool u_line, int64_t line, int fixed,
-                             const std::vector<Edge>& across) const {
+size_t Stitcher::stitch_edge(size_t k, Grid& grid, bool u_line, int fixed,
+                             const std::vector<Edge>& across, bool across_starts) const {
   const StitchPiece& p = pieces_[k];
   const SurfacePrimitive::Lattice& l = p.piece->lattice();
   const int64_t a0 = u_line ? l.v0 : l.u0, a1 = u_line ? l.v1 : l.u1;
@@ -104,11 +136,10 @@ size_t Stitcher::stitch_edge(size_t k, Grid& grid, bool u_line, int64_t line, in
     if ((a - e.a0) % e.spacing == 0) continue;  // a vertex of the neighbour too
     const int64_t aa = e.a0 + (a - e.a0) / e.spacing * e.spacing, ab = aa + e.spacing;
     const SurfacePrimitive& nb = *pieces_[e.piece].piece;
-    const SurfacePrimitive::Lattice& m = nb.lattice();
-    // The neighbour's own local coordinates of its two vertices around `a`.
-    const int64_t n0 = u_line ? m.v0 : m.u0, n1 = u_line ? m.v1 : m.u1;
-    const int64_t f0 = u_line ? m.u0 : m.v0;
-    const float fixed_local = line == f0 ? 0.0f : 1.0f;
+    // The neighbour's own local coordinates of its two vertices around `a`: its range along
+    // the line is the edge's, and it starts on the line exactly when it is in a starts list.
+    const int64_t n0 = e.a0, n1 = e.a1;
+    const float fixed_local = across_starts ? 0.0f : 1.0f;
     const float ta = static_cast<float>(double(aa - n0) / double(n1 - n0));
     const float tb = static_cast<float>(double(ab - n0) / double(n1 - n0));
     auto at = [&](int64_t lattice, float t) {

@@ -6,6 +6,7 @@
 // closed in u or v (a full sphere's seam, a torus) is also stitched across its seam.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <map>
@@ -51,13 +52,19 @@ class Stitcher {
   };
   using Lines = std::map<int64_t, Line>;
 
-  // Stitches one edge of piece k against `across` (the other side's edges); returns moves.
-  size_t stitch_edge(size_t k, Grid& grid, bool u_line, int64_t line, int fixed_index,
-                     const std::vector<Edge>& across) const;
+  // Stitches one edge of piece k against `across` (the other side's edges, a starts list when
+  // `across_starts`); returns moves.
+  size_t stitch_edge(size_t k, Grid& grid, bool u_line, int fixed_index,
+                     const std::vector<Edge>& across, bool across_starts) const;
+  // False when stitch_edge(k, ..., across) certainly moves nothing: no coarser neighbour of
+  // another piece overlaps that side of piece k.
+  bool may_move(size_t k, bool u_line, const std::vector<Edge>& across) const;
   const std::vector<Edge>* side(const Lines& lines, int64_t line, bool starts) const;
 
   std::vector<StitchPiece> pieces_;
   Lines u_lines_, v_lines_;
+  // Per piece, the lists its sides are stitched against (see the constructor), null for none.
+  std::vector<std::array<const std::vector<Edge>*, 8>> sides_;
   SurfacePrimitive::Lattice extent_;
   bool closed_u_ = false, closed_v_ = false;
 };

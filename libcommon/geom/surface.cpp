@@ -82,11 +82,17 @@ void SurfacePrimitive::eval_grid(int nu, int nv, Imath::V3f* P, Imath::V3f* dPds
       eval(float(i) / float(nu), float(j) / float(nv), &P[k], &dPds[k], &dPdt[k]);
 }
 
+void SurfacePrimitive::position_grid(int nu, int nv, Imath::V3f* P) const {
+  const size_t n = (static_cast<size_t>(nu) + 1) * (static_cast<size_t>(nv) + 1);
+  std::vector<Imath::V3f> ds(n), dt(n);
+  eval_grid(nu, nv, P, ds.data(), dt.data());
+}
+
 RasterSize SurfacePrimitive::estimate(const DiceContext& ctx) const {
   Imath::V2f r[kSamples][kSamples];
   bool ok[kSamples][kSamples];
-  Imath::V3f pts[kSamples * kSamples], ds[kSamples * kSamples], dt[kSamples * kSamples];
-  eval_grid(kSamples - 1, kSamples - 1, pts, ds, dt);
+  Imath::V3f pts[kSamples * kSamples];
+  position_grid(kSamples - 1, kSamples - 1, pts);
   for (int j = 0; j < kSamples; ++j)
     for (int i = 0; i < kSamples; ++i) {
       const Imath::V3f& p = pts[j * kSamples + i];

@@ -66,6 +66,8 @@ class SurfacePrimitive : public Primitive {
   virtual Imath::V3f position(float s, float t) const;
   // eval at every (i/nu, j/nv), index j·(nu + 1) + i; pieces override it with a separable form.
   virtual void eval_grid(int nu, int nv, Imath::V3f* P, Imath::V3f* dPds, Imath::V3f* dPdt) const;
+  // eval_grid()'s P alone (the same values); pieces override it when that is cheaper.
+  virtual void position_grid(int nu, int nv, Imath::V3f* P) const;
 
  protected:
   SurfacePrimitive(std::shared_ptr<const SurfaceShared> shared, FaceVars vars)
