@@ -34,6 +34,8 @@ class SurfacePrimitive : public Primitive {
  public:
   RasterSize estimate(const DiceContext& ctx) const final;
   void split(const DiceContext& ctx, std::vector<std::unique_ptr<Primitive>>& out) const final;
+  void split_measured(const DiceContext& ctx, const Measure& m,
+                      std::vector<std::unique_ptr<Primitive>>& out) const final;
   Grid dice(int nu, int nv) const final;
 
   // The piece's rectangle on an integer lattice: the original primitive (or its cell of a patch
@@ -64,6 +66,8 @@ class SurfacePrimitive : public Primitive {
   virtual Imath::V3f position(float s, float t) const;
   // eval at every (i/nu, j/nv), index j·(nu + 1) + i; pieces override it with a separable form.
   virtual void eval_grid(int nu, int nv, Imath::V3f* P, Imath::V3f* dPds, Imath::V3f* dPdt) const;
+  // eval_grid()'s P alone (the same values); pieces override it when that is cheaper.
+  virtual void position_grid(int nu, int nv, Imath::V3f* P) const;
 
  protected:
   SurfacePrimitive(std::shared_ptr<const SurfaceShared> shared, FaceVars vars)
@@ -84,8 +88,9 @@ class SurfacePrimitive : public Primitive {
   Lattice lattice_;
 
  private:
-  Imath::V3f normal_at(float s, float t, const Imath::V3f& P, const Imath::V3f& dPds,
-                       const Imath::V3f& dPdt) const;
+  // The normal at local (s, t) where dPds × dPdt is degenerate there: taken further inside
+  // the piece, else fallback_normal(), else facing the camera.
+  Imath::V3f interior_normal(float s, float t) const;
   void fill_vars(Grid& grid, int nu, int nv) const;
 
  protected:
