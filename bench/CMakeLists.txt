@@ -18,7 +18,7 @@ target_compile_options(bench_make_rib PRIVATE ${RIBKIT_WARNINGS})
 
 # bench_maps: texture() and shadow() lookups per second (maps baked under build/bench-data).
 add_executable(bench_maps bench_maps.cpp)
-target_link_libraries(bench_maps PRIVATE common benchmark::benchmark)
+target_link_libraries(bench_maps PRIVATE common_image_io common benchmark::benchmark)
 target_compile_options(bench_maps PRIVATE ${RIBKIT_WARNINGS})
 target_compile_definitions(bench_maps PRIVATE RIBKIT_BENCH_DATA_DIR="${RIBKIT_BENCH_DATA_DIR}")
 
@@ -36,5 +36,5 @@ target_compile_definitions(bench_dice PRIVATE RIBKIT_SOURCE_DIR="${CMAKE_SOURCE_
 
 # bench_hider: the reyes back end (bucketing, sampling, compositing, filtering) on synthetic grids.
 add_executable(bench_hider bench_hider.cpp)
-target_link_libraries(bench_hider PRIVATE common benchmark::benchmark)
+target_link_libraries(bench_hider PRIVATE common_image_io common benchmark::benchmark)
 target_compile_options(bench_hider PRIVATE ${RIBKIT_WARNINGS})

@@ -1,7 +1,8 @@
 # Helpers shared by the tool and test folders.
 
 # add_tool(NAME SOURCES...): a thin main in tools/NAME linked against libcommon,
-# written to build/bin/NAME.
+# written to build/bin/NAME. Tools that read or write images through OpenImageIO also link
+# common_image_io (tools/CMakeLists.txt); render loads it as ribkit_image.so instead.
 function(add_tool name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE common)
@@ -15,7 +16,7 @@ function(add_unit_tests area)
     return()
   endif()
   add_executable(unit_${area} ${sources})
-  target_link_libraries(unit_${area} PRIVATE common GTest::gtest GTest::gtest_main)
+  target_link_libraries(unit_${area} PRIVATE common_image_io common GTest::gtest GTest::gtest_main)
   target_compile_options(unit_${area} PRIVATE ${RIBKIT_WARNINGS})
   target_compile_definitions(unit_${area} PRIVATE
     RIBKIT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

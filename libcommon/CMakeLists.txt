@@ -1,10 +1,40 @@
 # libcommon: one static library; each folder is one namespace (docs/ARCHITECTURE.md).
-set(RIBKIT_LAYERS base app math rib state image geom shading reyes)
+# image/ is a library of its own, common_image (position-independent, since the shared object
+# ribkit_image below holds it too), and image/oiio/ — the only code that includes OpenImageIO —
+# is common_image_io: programs that link OpenImageIO (txmake, imgview, the tests) link it, render
+# loads it at run time as ribkit_image.so (image/module.h).
+set(RIBKIT_LAYERS base app math rib state geom shading reyes)
 set(sources)
 foreach(layer IN LISTS RIBKIT_LAYERS)
   file(GLOB_RECURSE layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
   list(APPEND sources ${layer_sources})
 endforeach()
+file(GLOB image_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/image/*.cpp)
+file(GLOB image_io_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/image/oiio/*.cpp)
+list(FILTER image_io_sources EXCLUDE REGEX "/module_entry\\.cpp$")
+
+add_library(common_image STATIC ${image_sources})
+set_target_properties(common_image PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(common_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(common_image PRIVATE ${RIBKIT_WARNINGS})
+target_link_libraries(common_image PUBLIC Threads::Threads ${CMAKE_DL_LIBS})
+
+add_library(common_image_io STATIC ${image_io_sources})
+set_target_properties(common_image_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(common_image_io PRIVATE ${RIBKIT_WARNINGS})
+target_link_libraries(common_image_io PUBLIC common_image PkgConfig::OIIO Imath::Imath)
+
+# The module render loads: exports ribkit_image_backend alone, lands in build/lib (where
+# image::module_path() looks, beside build/bin).
+add_library(ribkit_image MODULE ${CMAKE_CURRENT_SOURCE_DIR}/image/oiio/module_entry.cpp)
+set_target_properties(ribkit_image PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY
+                                                      ${CMAKE_BINARY_DIR}/lib)
+target_compile_options(ribkit_image PRIVATE ${RIBKIT_WARNINGS})
+target_link_libraries(ribkit_image PRIVATE common_image_io)
+target_link_options(ribkit_image PRIVATE
+  -Wl,--version-script=${CMAKE_SOURCE_DIR}/cmake/ribkit_image.map -Wl,--no-undefined)
+set_property(TARGET ribkit_image APPEND PROPERTY LINK_DEPENDS
+             ${CMAKE_SOURCE_DIR}/cmake/ribkit_image.map)
 
 # The standard shaders' source, embedded (shading/front/standard_shaders.h).
 file(GLOB standard_shader_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.sl)
@@ -20,7 +50,7 @@ list(APPEND sources ${standard_shaders_cpp})
 add_library(common STATIC ${sources})
 target_include_directories(common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(common PRIVATE ${RIBKIT_WARNINGS})
-target_link_libraries(common PUBLIC ZLIB::ZLIB PkgConfig::OIIO Imath::Imath Threads::Threads)
+target_link_libraries(common PUBLIC common_image ZLIB::ZLIB Imath::Imath Threads::Threads)
 if(TARGET CLI11::CLI11)
   target_link_libraries(common PUBLIC CLI11::CLI11)
 endif()

@@ -6,6 +6,11 @@ foreach(area IN LISTS areas)
   endif()
 endforeach()
 
+# unit_image_module loads the module render loads (build/lib/ribkit_image.so).
+if(TARGET unit_image_module)
+  add_dependencies(unit_image_module ribkit_image)
+endif()
+
 # Layering: a folder of libcommon includes only folders to its left.
 add_test(NAME layering COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-layering ${CMAKE_SOURCE_DIR}/libcommon)
 
@@ -23,7 +28,7 @@ endif()
 # Stability suite (tests/stability/): scenes that break naive renderers, each with assertions;
 # registered as stability.* so scripts/test runs them.
 add_executable(stability_tests ${CMAKE_CURRENT_SOURCE_DIR}/stability/stability_test.cpp)
-target_link_libraries(stability_tests PRIVATE common GTest::gtest GTest::gtest_main)
+target_link_libraries(stability_tests PRIVATE common_image_io common GTest::gtest GTest::gtest_main)
 target_compile_options(stability_tests PRIVATE ${RIBKIT_WARNINGS})
 target_compile_definitions(stability_tests PRIVATE
   RIBKIT_STABILITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stability")

@@ -23,3 +23,14 @@ endif()
 if(TARGET imgview)
   target_link_libraries(imgview PRIVATE common_view)
 endif()
+
+# OpenImageIO: linked by the tools that use it outright; render has no DT_NEEDED on it and loads
+# the module ribkit_image.so in the background (libcommon/image/module.h), so it must be built.
+foreach(tool IN ITEMS txmake imgview)
+  if(TARGET ${tool})
+    target_link_libraries(${tool} PRIVATE common_image_io)
+  endif()
+endforeach()
+if(TARGET render)
+  add_dependencies(render ribkit_image)
+endif()

@@ -1,5 +1,6 @@
 // Depth images with the view that made them: what a "zfile"/"shadowmap" display writes and what
-// MakeShadow reads (shading.md 4.5).
+// MakeShadow reads (shading.md 4.5). write_depth and read_depth use OpenImageIO: defined in
+// image/oiio/ (common_image_io; render calls them through image::Backend); write_zfile is plain.
 #pragma once
 
 #include <array>

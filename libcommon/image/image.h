@@ -1,6 +1,8 @@
 // In-memory images and file I/O. Image is a plain float raster so that tools and tests can use
-// it without pulling in OpenImageIO; read() and write() go through OpenImageIO (only image/*.cpp
-// include it), which picks the file format from the extension.
+// it without pulling in OpenImageIO; read() and write() go through OpenImageIO, which picks the
+// file format from the extension. They are defined in image/oiio/ (library common_image_io,
+// linked by the programs that link OpenImageIO); render calls them through image::Backend
+// (backend.h) instead.
 #pragma once
 
 #include <cstddef>

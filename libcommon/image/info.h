@@ -1,5 +1,5 @@
 // What a file holds, without reading its pixels: the header of an image as OpenImageIO's
-// ImageInput sees it, for `imgview info`.
+// ImageInput sees it, for `imgview info` (defined in image/oiio/: common_image_io).
 #pragma once
 
 #include <string>

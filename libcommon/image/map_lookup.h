@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -37,13 +38,43 @@ struct MapSystemOptions {
   float max_memory_mb = 256;  // Option "limits" "texturememory"
 };
 
+// The lookups of one map cache, as a backend (backend.h) provides them; MapSystem's members
+// say what each promises. Lookups may run concurrently; set_search_path may not run during one.
+class MapLookup {
+ public:
+  virtual ~MapLookup() = default;
+  virtual void set_search_path(const std::string& path) = 0;
+  virtual bool texture(const std::string& name, int first_channel, int nchannels,
+                       const LookupOptions& opt, int count, const float* s, const float* t,
+                       float* out) = 0;
+  virtual bool environment(const std::string& name, int first_channel, int nchannels,
+                           const LookupOptions& opt, int count, const float* dir, float* out) = 0;
+  virtual bool shadow(const std::string& name, const LookupOptions& opt, int count, const float* p,
+                      float* out) = 0;
+  virtual std::optional<MapInfo> info(const std::string& name) = 0;
+};
+
+// The file `name` stands for along `search_path` (colon-separated directories, "" = the
+// current one; absolute names are taken as they are): the first that is a regular file, or "".
+std::string resolve_map_name(const std::string& search_path, const std::string& name);
+
+class Backend;
+
+// The maps of one frame. The cache behind it (OpenImageIO's TextureSystem) is opened at the
+// first call that needs it, so a frame without maps never waits for the backend.
 class MapSystem {
  public:
+  // Straight through OpenImageIO: defined in common_image_io (image/oiio/), which the tools
+  // and tests that link OpenImageIO use; render passes its backend to the other constructor.
   explicit MapSystem(MapSystemOptions options = {});
+  // Through `backend`, which must outlive this MapSystem. When the backend cannot be loaded,
+  // every map is unreadable (the lookups return false).
+  MapSystem(const Backend& backend, MapSystemOptions options);
   ~MapSystem();
   MapSystem(const MapSystem&) = delete;
   MapSystem& operator=(const MapSystem&) = delete;
 
+  // Not during a lookup on another thread.
   void set_search_path(const std::string& path);
 
   // For `count` points: corners (s[4i+k], t[4i+k]), k = 0..3 in order around the quad
@@ -66,8 +97,13 @@ class MapSystem {
   std::string resolve(const std::string& name) const;
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  // The open cache; nullptr when the backend failed to load.
+  MapLookup* lookup() const;
+
+  const Backend* backend_;
+  MapSystemOptions options_;
+  mutable std::once_flag opened_;
+  mutable std::unique_ptr<MapLookup> lookup_;
 };
 
 // One shadow-map comparison set-up, exposed for tests: the light-camera depth and the map

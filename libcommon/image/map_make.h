@@ -1,7 +1,8 @@
 // Baking maps (shading.md 4.3, 4.6): plain textures, shadow maps and environment maps as tiled
 // TIFF files that image::MapSystem (map_lookup.h) and OpenImageIO's TextureSystem read. Shared
 // by txmake and the RIB requests MakeTexture, MakeShadow, MakeLatLongEnvironment and
-// MakeCubeFaceEnvironment.
+// MakeCubeFaceEnvironment. The make_* functions are defined in image/oiio/ (common_image_io; render
+// calls them through image::Backend), the coordinate helpers here for every program.
 #pragma once
 
 #include <array>

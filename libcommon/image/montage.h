@@ -1,5 +1,5 @@
 // A contact sheet: images side by side at a common height, each labelled with its name, for
-// reports and issues (`imgview --montage`).
+// reports and issues (`imgview --montage`; defined in image/oiio/: common_image_io).
 #pragma once
 
 #include <string>

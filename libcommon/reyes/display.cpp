@@ -125,10 +125,10 @@ image::DepthMap depth_map_of(const FinishedImage& img, const DisplayMatrices& ma
 // One implementation of the zfile layout (image/depth_map.h) and of the shadow map
 // (image/map_make.h) for these displays, txmake and MakeShadow.
 bool write_depth_display(const image::DepthMap& map, const DisplaySpec& spec, bool shadow_map,
-                         std::string* error) {
+                         const image::Backend& images, std::string* error) {
   try {
     if (shadow_map)
-      image::make_shadow(map, spec.name, image::MakeOptions{});
+      images.make_shadow_from(map, spec.name, image::MakeOptions{});
     else
       image::write_zfile(spec.name, map);
   } catch (const image::ImageError& e) {
@@ -376,7 +376,8 @@ std::optional<DisplayKind> display_kind(const DisplaySpec& spec, const PixelRect
 // tiff and framebuffer mean TIFF. image::write chooses by extension, so such files are written
 // under a name with the right one and renamed.
 template <typename Fail>
-bool write_image_file(const DisplaySpec& spec, const DisplayImage& di, const Fail& fail) {
+bool write_image_file(const DisplaySpec& spec, const DisplayImage& di, const image::Backend& images,
+                      const Fail& fail) {
   const std::string ext = lower_extension(spec.name);
   static constexpr const char* image_extensions[] = {"tif",  "tiff", "exr", "png", "jpg",
                                                      "jpeg", "tx",   "tex", "hdr", "tga",
@@ -394,13 +395,13 @@ bool write_image_file(const DisplaySpec& spec, const DisplayImage& di, const Fai
   if (tiff && options.compression.empty()) options.compression = "zip:1";
   try {
     if (by_extension) {
-      image::write(spec.name, di.pixels, options);
+      images.write(spec.name, di.pixels, options);
       return true;
     }
     std::string staged = spec.name;
     staged += ".ribkit-stage.";
     staged += staged_ext;
-    image::write(staged, di.pixels, options);
+    images.write(staged, di.pixels, options);
     if (std::rename(staged.c_str(), spec.name.c_str()) != 0) {
       std::remove(staged.c_str());
       std::string why = "cannot rename the finished file onto '";
@@ -438,25 +439,27 @@ std::optional<DisplayImage> display_image(const FinishedImage& img, const Displa
 
 bool write_display(const FinishedImage& img, const DisplaySpec& spec,
                    const OutputSettings& settings, const std::vector<AovChannel>& aovs,
-                   const DisplayMatrices& matrices, base::Diagnostics& diagnostics) {
+                   const DisplayMatrices& matrices, const image::Backend& images,
+                   base::Diagnostics& diagnostics) {
   auto fail = [&](const std::string& why) { return display_failure(spec, why, diagnostics); };
   const auto kind = display_kind(spec, img.window, diagnostics, fail);
   if (!kind) return false;
   std::string error;
   if (*kind != DisplayKind::file) {
     if (!write_depth_display(depth_map_of(img, matrices), spec, *kind == DisplayKind::shadow,
-                             &error))
+                             images, &error))
       return fail(error);
     return true;
   }
   auto di = display_image(img, spec, settings, aovs, &error);
   if (!di) return fail(error);
-  return write_image_file(spec, *di, fail);
+  return write_image_file(spec, *di, images, fail);
 }
 
 size_t write_displays(const Framebuffer& fb, const std::vector<DisplaySpec>& displays,
                       const OutputSettings& settings, const std::vector<AovChannel>& aovs,
-                      const DisplayMatrices& matrices, base::Diagnostics& diagnostics) {
+                      const DisplayMatrices& matrices, const image::Backend& images,
+                      base::Diagnostics& diagnostics) {
   if (displays.empty()) return 0;
   const PixelRect window = fb.window.empty() ? PixelRect{} : fb.window;
   const int finished_channels = finished_layout::aovs + (fb.channels - sample_layout::aovs);
@@ -477,7 +480,7 @@ size_t write_displays(const Framebuffer& fb, const std::vector<DisplaySpec>& dis
   if (window.empty() || total > finished_channels + largest) {
     const FinishedImage img = finish(fb, settings);
     for (const DisplaySpec& d : displays) {
-      written += write_display(img, d, settings, aovs, matrices, diagnostics) ? 1 : 0;
+      written += write_display(img, d, settings, aovs, matrices, images, diagnostics) ? 1 : 0;
     }
     return written;
   }
@@ -528,11 +531,11 @@ size_t write_displays(const Framebuffer& fb, const std::vector<DisplaySpec>& dis
     auto fail = [&](const std::string& why) { return display_failure(d, why, diagnostics); };
     bool ok = false;
     if (p.fill) {
-      ok = write_image_file(d, p.fill->out, fail);
+      ok = write_image_file(d, p.fill->out, images, fail);
       p.fill.reset();  // each image is released once written
     } else {
       std::string error;
-      ok = write_depth_display(p.depth, d, p.kind == DisplayKind::shadow, &error);
+      ok = write_depth_display(p.depth, d, p.kind == DisplayKind::shadow, images, &error);
       if (!ok) fail(error);
       p.depth = image::DepthMap{};
     }

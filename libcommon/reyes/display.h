@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "base/diagnostics.h"
+#include "image/backend.h"
 #include "image/image.h"
 #include "reyes/hider.h"
 #include "reyes/output.h"
@@ -82,18 +83,19 @@ std::optional<DisplayImage> display_image(const FinishedImage& img, const Displa
                                           const std::vector<AovChannel>& aovs, std::string* error);
 
 // Writes one display: types "file", "tiff", "framebuffer" (the file only; the window is
-// imgview's), "openexr"/"exr", "png" go through image::write. The format is the one the name's
-// extension names (tif, tiff, exr, png, jpg, ...); a name without a known image extension (the
-// default "ri.pic") gets the type's format: TIFF for file, tiff and framebuffer, OpenEXR for
-// openexr/exr, PNG for png. "zfile" writes the raw depth file of image::write_zfile (magic,
-// width, height, world-to-camera, world-to-screen, depths; shading.md 4.5), which MakeShadow
-// and txmake --shadow read. "shadow" (alias "shadowmap") writes the finished shadow map
+// imgview's), "openexr"/"exr", "png" go through images.write (image::Backend). The format is the
+// one the name's extension names (tif, tiff, exr, png, jpg, ...); a name without a known image
+// extension (the default "ri.pic") gets the type's format: TIFF for file, tiff and framebuffer,
+// OpenEXR for openexr/exr, PNG for png. "zfile" writes the raw depth file of image::write_zfile
+// (magic, width, height, world-to-camera, world-to-screen, depths; shading.md 4.5), which
+// MakeShadow and txmake --shadow read. "shadow" (alias "shadowmap") writes the finished shadow map
 // directly: the file image::make_shadow (txmake --shadow) makes from that zfile. Both take the
 // depth channel whatever the mode (another mode than "z" is warned about). Failures are
 // reported at spec.loc and return false.
 bool write_display(const FinishedImage& img, const DisplaySpec& spec,
                    const OutputSettings& settings, const std::vector<AovChannel>& aovs,
-                   const DisplayMatrices& matrices, base::Diagnostics& diagnostics);
+                   const DisplayMatrices& matrices, const image::Backend& images,
+                   base::Diagnostics& diagnostics);
 
 // Finishes `fb` once and writes every display; returns how many were written. Failures are
 // reported per display and do not stop the others. The frame is finished in strips of rows
@@ -103,6 +105,7 @@ bool write_display(const FinishedImage& img, const DisplaySpec& spec,
 // whole and the displays are made one at a time. The files are the same either way.
 size_t write_displays(const Framebuffer& fb, const std::vector<DisplaySpec>& displays,
                       const OutputSettings& settings, const std::vector<AovChannel>& aovs,
-                      const DisplayMatrices& matrices, base::Diagnostics& diagnostics);
+                      const DisplayMatrices& matrices, const image::Backend& images,
+                      base::Diagnostics& diagnostics);
 
 }  // namespace reyes

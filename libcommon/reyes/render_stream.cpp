@@ -10,8 +10,9 @@ namespace reyes {
 
 std::vector<FrameStats> render_stream(const std::vector<std::string>& inputs,
                                       const RenderOverrides& overrides,
+                                      const image::Backend& images,
                                       base::Diagnostics& diagnostics) {
-  SceneBuilder builder(diagnostics, overrides);
+  SceneBuilder builder(diagnostics, overrides, images);
   state::ScopeValidator validator(builder, diagnostics, /*fragment=*/false);
   rib::Declarations declarations;
   rib::filters::ArchiveExpanderOptions expand;

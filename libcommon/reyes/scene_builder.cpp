@@ -153,11 +153,12 @@ class GridServices final : public shading::Services {
 }  // namespace
 
 struct SceneBuilder::Impl {
-  Impl(base::Diagnostics& d, RenderOverrides o)
-      : diag(d), overrides(std::move(o)), state(d, overrides.defaults) {}
+  Impl(base::Diagnostics& d, RenderOverrides o, const image::Backend& i)
+      : diag(d), overrides(std::move(o)), images(i), state(d, overrides.defaults) {}
 
   base::Diagnostics& diag;
   RenderOverrides overrides;
+  const image::Backend& images;
   state::GraphicsState state;
   std::vector<Item> items;
   std::vector<FrameStats> frames;
@@ -239,24 +240,24 @@ struct SceneBuilder::Impl {
           o.filter = str(4);
           o.swidth = num(5);
           o.twidth = num(6);
-          image::make_texture(str(0), str(1), o);
+          images.make_texture(str(0), str(1), o);
           break;
         }
         case rib::RequestId::MakeLatLongEnvironment:
           o.filter = str(2);
           o.swidth = num(3);
           o.twidth = num(4);
-          image::make_latlong_environment(str(0), str(1), o);
+          images.make_latlong_environment(str(0), str(1), o);
           break;
         case rib::RequestId::MakeCubeFaceEnvironment:
           o.fov = num(7);
           o.filter = str(8);
           o.swidth = num(9);
           o.twidth = num(10);
-          image::make_cube_environment({str(0), str(1), str(2), str(3), str(4), str(5)}, str(6), o);
+          images.make_cube_environment({str(0), str(1), str(2), str(3), str(4), str(5)}, str(6), o);
           break;
         case rib::RequestId::MakeShadow:
-          image::make_shadow(str(0), str(1), o);
+          images.make_shadow(str(0), str(1), o);
           break;
         default:
           warn_once(std::string("make:") + std::string(call.name()), base::ErrorCode::unimplement,
@@ -271,8 +272,9 @@ struct SceneBuilder::Impl {
   void render_world();
 };
 
-SceneBuilder::SceneBuilder(base::Diagnostics& diagnostics, RenderOverrides overrides)
-    : impl_(std::make_unique<Impl>(diagnostics, std::move(overrides))) {}
+SceneBuilder::SceneBuilder(base::Diagnostics& diagnostics, RenderOverrides overrides,
+                           const image::Backend& images)
+    : impl_(std::make_unique<Impl>(diagnostics, std::move(overrides), images)) {}
 
 SceneBuilder::~SceneBuilder() = default;
 
@@ -354,7 +356,7 @@ void SceneBuilder::Impl::render_world() {
   image::MapSystemOptions mso;
   mso.search_path = opt.searchpath.texture;
   mso.max_memory_mb = static_cast<float>(opt.limits.texturememory_kb) / 1024.0f;
-  image::MapSystem maps(mso);
+  image::MapSystem maps(images, mso);
   shading::builtins::WarnOnce warnings;  // "cannot read map" and the like: once per frame
   ShadingScene scene;
   scene.options = &opt;
@@ -659,7 +661,7 @@ void SceneBuilder::Impl::render_world() {
   matrices.world_to_camera = to_array(cam.world_to_camera);
   matrices.world_to_screen = to_array(cam.world_to_camera * cam.camera_to_screen);
   stats.displays_written =
-      write_displays(renderer.framebuffer(), specs, os, rs.hider.aovs, matrices, diag);
+      write_displays(renderer.framebuffer(), specs, os, rs.hider.aovs, matrices, images, diag);
   live.finish(renderer.framebuffer(), os);  // framebuffer displays: the final frame, then end
   stats.seconds_output = seconds_since(out_start);
   frames.push_back(stats);

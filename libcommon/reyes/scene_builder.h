@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "base/diagnostics.h"
+#include "image/backend.h"
 #include "reyes/progress.h"
 #include "rib/handler.h"
 #include "state/options.h"
@@ -64,7 +65,10 @@ struct FrameStats {
 
 class SceneBuilder final : public rib::Handler {
  public:
-  SceneBuilder(base::Diagnostics& diagnostics, RenderOverrides overrides);
+  // `images` (image I/O, maps, MakeTexture; must outlive the builder) is render's lazily
+  // loaded module or image::direct_backend().
+  SceneBuilder(base::Diagnostics& diagnostics, RenderOverrides overrides,
+               const image::Backend& images);
   ~SceneBuilder() override;
 
   void request(const rib::Call& call) override;

@@ -13,6 +13,7 @@
 
 #include "app/cli.h"
 #include "base/diagnostics.h"
+#include "image/module.h"
 #include "reyes/progress.h"
 #include "reyes/render_stream.h"
 #include "shading/front/compiler.h"
@@ -118,6 +119,10 @@ int main(int argc, char** argv) {
       }
       return all && !diag.has_errors() ? app::kOk : app::kDataError;
     }
+    // OpenImageIO and its ~260 libraries load on a thread of their own from here on, while the
+    // scene is parsed and rendered; the first image write, map lookup or MakeTexture waits for
+    // them (image/module.h). --help and the shader-only modes above never load them.
+    const image::ModuleBackend images(image::module_path());
     if (!testshade.empty()) {
       shading::vm::HarnessSetup setup;
       if (!parse_size(grid, setup.width, setup.height) || setup.width > 4096 ||
@@ -126,6 +131,7 @@ int main(int argc, char** argv) {
         return app::kUsage;
       }
       setup.rib = rib;
+      setup.images = &images;
       for (const std::string& o : outs) {
         const size_t eq = o.find('=');
         if (eq == std::string::npos || eq == 0 || eq + 1 == o.size()) {
@@ -181,7 +187,7 @@ int main(int argc, char** argv) {
     }
     if (files.empty()) files.push_back("-");
     const auto start = std::chrono::steady_clock::now();
-    auto frames = reyes::render_stream(files, o, diag);
+    auto frames = reyes::render_stream(files, o, images, diag);
     if (!stats_file.empty()) {
       rusage usage{};
       getrusage(RUSAGE_SELF, &usage);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 
+#include "image/backend.h"
 #include "image/image.h"
 #include "rib/parser.h"
 #include "shading/services.h"
@@ -424,8 +425,13 @@ bool run_harness(std::shared_ptr<const ir::Program> program, const HarnessSetup&
     }
     image::Image img(w, h, channels);
     img.pixels = std::move(data);
+    if (!setup.images) {
+      diagnostics.error(base::ErrorCode::system, here,
+                        "--out " + name + ": no image writer set up");
+      continue;
+    }
     try {
-      image::write(file, img);
+      setup.images->write(file, img, {});
     } catch (const image::ImageError& e) {
       diagnostics.error(base::ErrorCode::system, here, e.what());
     }

@@ -12,6 +12,10 @@
 #include "base/diagnostics.h"
 #include "shading/ir/program.h"
 
+namespace image {
+class Backend;
+}
+
 namespace shading::vm {
 
 // Finds and compiles the shader `name` (the shader search path, then the standard shaders).
@@ -32,6 +36,8 @@ struct HarnessSetup {
   // (variable, file): after the run, the variable (Ci, Oi, P, N, a global or a parameter of
   // the tested shader; for a light also L, Cl, Ol) is written as a W×H image.
   std::vector<std::pair<std::string, std::string>> outputs;
+  // What writes `outputs` (must outlive the run; required when there are outputs).
+  const image::Backend* images = nullptr;
 };
 
 // Runs `program`. Its printf output is appended to `printed` in order. A light shader runs on

@@ -47,7 +47,7 @@ class TwoPass : public ::testing::Test {
     base::Diagnostics diag(sink);
     reyes::RenderOverrides o;
     o.threads = 2;
-    reyes::render_stream({(dir_ / "scene.rib").string()}, o, diag);
+    reyes::render_stream({(dir_ / "scene.rib").string()}, o, image::direct_backend(), diag);
     return sink.messages;
   }
   fs::path dir_, old_;

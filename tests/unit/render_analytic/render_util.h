@@ -77,7 +77,7 @@ inline Rendered render_rib(const std::string& stem, std::string rib, int threads
   base::Diagnostics diag(sink);
   reyes::RenderOverrides o;
   o.threads = threads;
-  r.frames = reyes::render_stream({scene}, o, diag);
+  r.frames = reyes::render_stream({scene}, o, image::direct_backend(), diag);
   r.messages = sink.messages;
   r.errors = diag.error_count();
   return r;

@@ -47,7 +47,7 @@ class DisplayParams : public ::testing::Test {
     base::Diagnostics diag(sink);
     reyes::RenderOverrides o;
     o.threads = 1;
-    reyes::render_stream({(dir_ / "scene.rib").string()}, o, diag);
+    reyes::render_stream({(dir_ / "scene.rib").string()}, o, image::direct_backend(), diag);
     return sink.messages;
   }
 
@@ -183,12 +183,13 @@ TEST_F(DisplayParams, StripsGiveTheWholeFrameResult) {
   std::vector<reyes::DisplaySpec> displays = {
       reyes::DisplaySpec::from_request(path("strips.tif"), "file", "rgba"),
       reyes::DisplaySpec::from_request(path("strips.z"), "zfile", "z")};
-  ASSERT_EQ(reyes::write_displays(fb, displays, out, {}, matrices, diag), 2u);
+  ASSERT_EQ(reyes::write_displays(fb, displays, out, {}, matrices, image::direct_backend(), diag),
+            2u);
   const reyes::FinishedImage whole = reyes::finish(fb, out);
   displays[0].name = path("whole.tif");
   displays[1].name = path("whole.z");
   for (const auto& d : displays)
-    ASSERT_TRUE(reyes::write_display(whole, d, out, {}, matrices, diag));
+    ASSERT_TRUE(reyes::write_display(whole, d, out, {}, matrices, image::direct_backend(), diag));
   EXPECT_TRUE(sink.messages.empty());
   const image::Image a = image::read(path("strips.tif"));
   const image::Image b = image::read(path("whole.tif"));

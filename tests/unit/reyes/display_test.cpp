@@ -47,7 +47,8 @@ class Displays : public ::testing::Test {
 
   bool write(const reyes::FinishedImage& img, const DisplaySpec& spec,
              const reyes::OutputSettings& out) {
-    return reyes::write_display(img, spec, out, aovs_, matrices_, diagnostics_);
+    return reyes::write_display(img, spec, out, aovs_, matrices_, image::direct_backend(),
+                                diagnostics_);
   }
 
   fs::path dir_;
@@ -232,7 +233,9 @@ TEST_F(Displays, WriteDisplaysFinishesOnceAndGoesOnAfterAFailure) {
       DisplaySpec::from_request(path("three.exr"), "file", "rgbaz")};
   reyes::OutputSettings out = exact_output();
   out.gain = 2;
-  EXPECT_EQ(reyes::write_displays(fb, displays, out, aovs_, matrices_, diagnostics_), 2u);
+  EXPECT_EQ(reyes::write_displays(fb, displays, out, aovs_, matrices_, image::direct_backend(),
+                                  diagnostics_),
+            2u);
   EXPECT_EQ(sink_.messages.size(), 1u);
   EXPECT_FLOAT_EQ(image::read(path("one.tif")).at(3, 1, 0), 102.0f / 255);  // 0.4 → 102
   EXPECT_EQ(image::read(path("three.exr")).at(0, 0, 4), 5.0f);

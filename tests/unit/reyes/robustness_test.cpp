@@ -91,7 +91,7 @@ TEST(Robustness, EmptyCropRendersNothing) {
   const reyes::FinishedImage img = reyes::finish(r.framebuffer(), reyes::OutputSettings{});
   EXPECT_FALSE(reyes::write_display(img,
                                     reyes::DisplaySpec::from_request("never.tif", "file", "rgb"),
-                                    reyes::OutputSettings{}, {}, {}, d));
+                                    reyes::OutputSettings{}, {}, {}, image::direct_backend(), d));
   EXPECT_EQ(sink.messages.size(), 1u);
 }
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "image/backend.h"
 #include "image/image.h"
 #include "shading/front/compiler.h"
 #include "shading/front/standard_shaders.h"
@@ -51,6 +52,7 @@ Outcome harness(const std::string& source, const std::string& rib, const std::st
       ("vm_harness_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
        out + ".exr");
   if (!out.empty()) setup.outputs.emplace_back(out, file.string());
+  setup.images = &image::direct_backend();
   shading::front::ShaderLibrary library;
   auto loader = [&](const std::string& name, base::Diagnostics& d) {
     return library.find(name, d);
@@ -181,6 +183,7 @@ TEST(VmHarness, T39IlluminanceCategories) {
         "\"__nondiffuse\" 1";
     const fs::path out = dir / "ci.exr";
     setup.outputs.emplace_back("Ci", out.string());
+    setup.images = &image::direct_backend();
     shading::front::ShaderLibrary library;
     library.set_search_path(std::vector<std::string>{dir.string()});
     auto loader = [&](const std::string& name, base::Diagnostics& d) {
@@ -217,6 +220,7 @@ TEST(VmHarness, NondiffuseLightAddsNothingToDiffuse) {
       "LightSource \"ndlight\" 2 \"intensity\" 5 \"__nondiffuse\" 1";
   const fs::path out = dir / "ci.exr";
   setup.outputs.emplace_back("Ci", out.string());
+  setup.images = &image::direct_backend();
   shading::front::ShaderLibrary library;
   library.set_search_path(std::vector<std::string>{dir.string()});
   auto loader = [&](const std::string& name, base::Diagnostics& d) {

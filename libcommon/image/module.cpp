@@ -1,0 +1,111 @@
+#include "image/module.h"
+
+#include <dlfcn.h>
+
+#include <filesystem>
+#include <system_error>
+#include <utility>
+
+namespace image {
+
+ModuleBackend::ModuleBackend(std::string path)
+    : path_(std::move(path)), loaded_(std::async(std::launch::async, load, path_).share()) {}
+
+ModuleBackend::~ModuleBackend() {
+  // The future of std::async joins its thread when the last copy goes; waiting here makes that
+  // explicit.
+  if (loaded_.valid()) loaded_.wait();
+}
+
+ModuleBackend::Loaded ModuleBackend::load(const std::string& path) {
+  Loaded result;
+  if (path.empty()) {
+    result.error = "the module's path is unknown (/proc/self/exe unreadable)";
+    return result;
+  }
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    result.error = "no such file (render needs it beside its binary: build/lib/ribkit_image.so)";
+    return result;
+  }
+  // RTLD_LOCAL: OpenImageIO's symbols serve this module only. RTLD_NOW: a broken installation
+  // shows here, not at the first call.
+  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) {
+    const char* why = dlerror();
+    result.error = why ? why : "dlopen failed";
+    return result;
+  }
+  using Entry = const Backend* (*)(int);
+  auto entry = reinterpret_cast<Entry>(dlsym(handle, "ribkit_image_backend"));
+  if (!entry) {
+    result.error = "not a ribkit_image module (no ribkit_image_backend)";
+    return result;
+  }
+  result.backend = entry(kBackendAbi);
+  if (!result.backend) result.error = "built from other ribkit sources (another kBackendAbi)";
+  return result;
+}
+
+const Backend& ModuleBackend::loaded() const {
+  const Loaded& l = loaded_.get();
+  if (!l.backend) throw ImageError("image: cannot load " + path_ + ": " + l.error);
+  return *l.backend;
+}
+
+Image ModuleBackend::read(const std::string& path) const {
+  return loaded().read(path);
+}
+
+void ModuleBackend::write(const std::string& path, const Image& img,
+                          const WriteOptions& options) const {
+  loaded().write(path, img, options);
+}
+
+DepthMap ModuleBackend::read_depth(const std::string& path) const {
+  return loaded().read_depth(path);
+}
+
+void ModuleBackend::write_depth(const std::string& path, const DepthMap& map) const {
+  loaded().write_depth(path, map);
+}
+
+MakeResult ModuleBackend::make_texture(const std::string& input, const std::string& output,
+                                       const MakeOptions& options) const {
+  return loaded().make_texture(input, output, options);
+}
+
+MakeResult ModuleBackend::make_shadow(const std::string& input, const std::string& output,
+                                      const MakeOptions& options) const {
+  return loaded().make_shadow(input, output, options);
+}
+
+MakeResult ModuleBackend::make_shadow_from(const DepthMap& depth, const std::string& output,
+                                           const MakeOptions& options) const {
+  return loaded().make_shadow_from(depth, output, options);
+}
+
+MakeResult ModuleBackend::make_latlong_environment(const std::string& input,
+                                                   const std::string& output,
+                                                   const MakeOptions& options) const {
+  return loaded().make_latlong_environment(input, output, options);
+}
+
+MakeResult ModuleBackend::make_cube_environment(const std::array<std::string, 6>& faces,
+                                                const std::string& output,
+                                                const MakeOptions& options) const {
+  return loaded().make_cube_environment(faces, output, options);
+}
+
+std::unique_ptr<MapLookup> ModuleBackend::open_maps(const MapSystemOptions& options) const {
+  return loaded().open_maps(options);
+}
+
+std::string module_path() {
+  std::error_code ec;
+  std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec || exe.empty()) return {};
+  return (exe.parent_path().parent_path() / "lib" / "ribkit_image.so").string();
+}
+
+}  // namespace image

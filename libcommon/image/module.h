@@ -1,0 +1,62 @@
+// The image backend as a shared object loaded at run time: render does not link OpenImageIO
+// (~260 shared libraries whose loading costs ~0.45 s before main()), it loads ribkit_image.so
+// (image/oiio/ and OpenImageIO) with dlopen on a thread of its own as soon as it starts, and
+// waits for it only at the first call that needs it (a display write, a map lookup,
+// MakeTexture) — by then the load has usually overlapped parsing and rendering.
+#pragma once
+
+#include <future>
+#include <string>
+
+#include "image/backend.h"
+
+namespace image {
+
+class ModuleBackend final : public Backend {
+ public:
+  // Starts loading the shared object at `path` (see module_path()) on a background thread.
+  explicit ModuleBackend(std::string path);
+  // Waits for the load if it is still running (the process must not exit in the middle of
+  // dlopen). The module is never unloaded: OpenImageIO's own state lives until exit.
+  ~ModuleBackend() override;
+  ModuleBackend(const ModuleBackend&) = delete;
+  ModuleBackend& operator=(const ModuleBackend&) = delete;
+
+  // Waits for the load; the module's backend. Throws ImageError("image: cannot load <path>:
+  // <reason>") when the file is missing, is not a ribkit_image module, or was built from other
+  // sources (kBackendAbi). Every member below calls it first.
+  const Backend& loaded() const;
+
+  Image read(const std::string& path) const override;
+  void write(const std::string& path, const Image& img, const WriteOptions& options) const override;
+  DepthMap read_depth(const std::string& path) const override;
+  void write_depth(const std::string& path, const DepthMap& map) const override;
+  MakeResult make_texture(const std::string& input, const std::string& output,
+                          const MakeOptions& options) const override;
+  MakeResult make_shadow(const std::string& input, const std::string& output,
+                         const MakeOptions& options) const override;
+  MakeResult make_shadow_from(const DepthMap& depth, const std::string& output,
+                              const MakeOptions& options) const override;
+  MakeResult make_latlong_environment(const std::string& input, const std::string& output,
+                                      const MakeOptions& options) const override;
+  MakeResult make_cube_environment(const std::array<std::string, 6>& faces,
+                                   const std::string& output,
+                                   const MakeOptions& options) const override;
+  std::unique_ptr<MapLookup> open_maps(const MapSystemOptions& options) const override;
+
+ private:
+  struct Loaded {
+    const Backend* backend = nullptr;
+    std::string error;  // why backend is nullptr
+  };
+  static Loaded load(const std::string& path);
+
+  std::string path_;
+  std::shared_future<Loaded> loaded_;
+};
+
+// Where the build puts the module for the running program: "<directory of
+// /proc/self/exe>/../lib/ribkit_image.so" ("" when /proc/self/exe cannot be read).
+std::string module_path();
+
+}  // namespace image

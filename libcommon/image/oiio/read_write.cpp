@@ -1,0 +1,102 @@
+// image::read and image::write (image.h) through OpenImageIO.
+#include "image/image.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <filesystem>
+#include <memory>
+#include <system_error>
+
+#include "image/oiio/util.h"
+
+namespace image {
+namespace {
+namespace fs = std::filesystem;
+using detail::fail;
+using detail::oiio_error;
+using detail::oiio_type;
+using detail::remove_quietly;
+using detail::temp_name;
+}  // namespace
+
+Image read(const std::string& path) {
+  OIIO::geterror();  // drop stale text left by earlier calls on this thread
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) fail(path, "cannot open", oiio_error(""));
+
+  const OIIO::ImageSpec& spec = in->spec();
+  if (spec.deep) fail(path, "cannot read", "deep images are not supported");
+  if (spec.depth > 1) fail(path, "cannot read", "volume images are not supported");
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
+    fail(path, "cannot read", "image has no pixels");
+  }
+
+  Image img;
+  img.width = spec.width;
+  img.height = spec.height;
+  img.channels = spec.nchannels;
+  img.channel_names = default_channel_names(spec.nchannels);
+  for (int c = 0; c < spec.nchannels && static_cast<size_t>(c) < spec.channelnames.size(); ++c) {
+    if (!spec.channelnames[c].empty()) img.channel_names[c] = spec.channelnames[c];
+  }
+  img.pixels.resize(img.pixel_count() * static_cast<size_t>(img.channels));
+  // OIIO's scanline order is top row first, matching Image.
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, img.pixels.data())) {
+    fail(path, "cannot read", oiio_error(in->geterror()));
+  }
+  if (!in->close()) fail(path, "cannot read", oiio_error(in->geterror()));
+  return img;
+}
+
+void write(const std::string& path, const Image& img, const WriteOptions& options) {
+  if (!img.valid()) {
+    fail(path, "cannot write",
+         "inconsistent image (" + std::to_string(img.width) + "x" + std::to_string(img.height) +
+             "x" + std::to_string(img.channels) + ", " + std::to_string(img.pixels.size()) +
+             " values, " + std::to_string(img.channel_names.size()) + " channel names)");
+  }
+  if (img.empty()) fail(path, "cannot write", "image is empty");
+
+  OIIO::geterror();
+  // The plugin is chosen from the final name; the temporary name keeps the extension anyway so
+  // that a left-over file (after a crash) is still recognisable.
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out) fail(path, "cannot write", oiio_error(""));
+
+  OIIO::ImageSpec spec(img.width, img.height, img.channels, oiio_type(options.type));
+  std::vector<std::string> names =
+      img.channel_names.empty() ? default_channel_names(img.channels) : img.channel_names;
+  spec.channelnames = names;
+  spec.alpha_channel = -1;
+  for (int c = 0; c < img.channels; ++c) {
+    if (names[c] == "A" || names[c] == "a" || names[c] == "alpha") spec.alpha_channel = c;
+  }
+  if (!options.compression.empty()) spec.attribute("compression", options.compression);
+
+  const std::string temp = temp_name(path);
+  if (!out->open(temp, spec)) {
+    std::string err = oiio_error(out->geterror());
+    out.reset();
+    remove_quietly(temp);
+    fail(path, "cannot write", err);
+  }
+  bool ok = out->write_image(OIIO::TypeDesc::FLOAT, img.pixels.data());
+  // close() flushes the file; its failure (disk full) also means an incomplete image.
+  ok = out->close() && ok;
+  if (!ok) {
+    std::string err = oiio_error(out->geterror());
+    out.reset();
+    remove_quietly(temp);
+    fail(path, "cannot write", err);
+  }
+  out.reset();
+
+  std::error_code ec;
+  fs::rename(temp, path, ec);
+  if (ec) {
+    remove_quietly(temp);
+    fail(path, "cannot rename into place", ec.message());
+  }
+}
+
+}  // namespace image
