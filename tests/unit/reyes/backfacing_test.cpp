@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "base/diagnostics.h"
+#include "image/backend.h"
 #include "image/image.h"
 #include "reyes/grid.h"
 #include "reyes/render_stream.h"
@@ -109,7 +110,7 @@ class BackfacingRender : public ::testing::Test {
     reyes::RenderOverrides o;
     o.threads = 2;
     std::vector<reyes::FrameStats> frames =
-        reyes::render_stream({(dir_ / (name + ".rib")).string()}, o, diag);
+        reyes::render_stream({(dir_ / (name + ".rib")).string()}, o, image::direct_backend(), diag);
     for (const base::Diagnostic& d : sink.messages) ADD_FAILURE() << d.message;
     Result r;
     if (frames.size() == 1) r.stats = frames[0];
