@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 #include <system_error>
 
@@ -142,16 +143,22 @@ OIIO::ImageBuf wrap_image(const Image& img) {
   return buf;
 }
 
+// With --newer (only_if_newer), the existing map's description when no input is newer than it.
+std::optional<MakeResult> skip_if_up_to_date(const std::vector<std::string>& inputs,
+                                             const std::string& output,
+                                             const MakeOptions& options) {
+  if (!options.only_if_newer || !up_to_date(inputs, output)) return std::nullopt;
+  MakeResult r = describe(output);
+  r.skipped = true;
+  return r;
+}
+
 }  // namespace
 
 MakeResult make_texture(const std::string& input, const std::string& output,
                         const MakeOptions& options) {
   require_input(input);
-  if (options.only_if_newer && up_to_date({input}, output)) {
-    MakeResult r = describe(output);
-    r.skipped = true;
-    return r;
-  }
+  if (auto skipped = skip_if_up_to_date({input}, output, options)) return *skipped;
   OIIO::ImageBuf src = resized(load(input), options, input);
   return bake(OIIO::ImageBufAlgo::MakeTxTexture, src, output,
               config_for(options, output, src.spec().format));
@@ -160,11 +167,7 @@ MakeResult make_texture(const std::string& input, const std::string& output,
 MakeResult make_shadow(const std::string& input, const std::string& output,
                        const MakeOptions& options) {
   require_input(input);
-  if (options.only_if_newer && up_to_date({input}, output)) {
-    MakeResult r = describe(output);
-    r.skipped = true;
-    return r;
-  }
+  if (auto skipped = skip_if_up_to_date({input}, output, options)) return *skipped;
   return make_shadow(read_depth(input), output, options);
 }
 
@@ -184,11 +187,7 @@ MakeResult make_shadow(const DepthMap& depth, const std::string& output,
 MakeResult make_latlong_environment(const std::string& input, const std::string& output,
                                     const MakeOptions& options) {
   require_input(input);
-  if (options.only_if_newer && up_to_date({input}, output)) {
-    MakeResult r = describe(output);
-    r.skipped = true;
-    return r;
-  }
+  if (auto skipped = skip_if_up_to_date({input}, output, options)) return *skipped;
   MakeOptions o = options;
   o.swrap = Wrap::periodic;  // longitude wraps around; latitude stops at the poles
   o.twrap = Wrap::clamp;
@@ -200,12 +199,9 @@ MakeResult make_latlong_environment(const std::string& input, const std::string&
 MakeResult make_cube_environment(const std::array<std::string, 6>& faces, const std::string& output,
                                  const MakeOptions& options) {
   for (const std::string& f : faces) require_input(f);
-  if (options.only_if_newer &&
-      up_to_date(std::vector<std::string>(faces.begin(), faces.end()), output)) {
-    MakeResult r = describe(output);
-    r.skipped = true;
-    return r;
-  }
+  if (auto skipped =
+          skip_if_up_to_date(std::vector<std::string>(faces.begin(), faces.end()), output, options))
+    return *skipped;
   std::array<Image, 6> face;
   for (int i = 0; i < 6; ++i) {
     face[i] = read(faces[i]);
