@@ -1,8 +1,6 @@
 #include "state/options.h"
 
 #include <cmath>
-#include <filesystem>
-#include <system_error>
 
 #include "math/transform.h"
 #include "state/values.h"
@@ -26,18 +24,6 @@ void warn(base::Diagnostics& diag, const rib::Call& call, ErrorCode code, std::s
   msg += ": ";
   msg += text;
   diag.warning(code, call.loc, std::move(msg));
-}
-
-std::vector<std::string_view> split_colons(std::string_view s) {
-  std::vector<std::string_view> out;
-  size_t start = 0;
-  while (start <= s.size()) {
-    size_t colon = s.find(':', start);
-    if (colon == std::string_view::npos) colon = s.size();
-    if (colon > start) out.push_back(s.substr(start, colon - start));
-    start = colon + 1;
-  }
-  return out;
 }
 
 void apply_searchpath(Options& o, const rib::Call& call) {
@@ -241,30 +227,9 @@ void apply_option_request(Options& o, const rib::Call& call, base::Diagnostics& 
 
 std::string find_in_search_path(std::string_view name, std::string_view search_path,
                                 const std::vector<std::string>& extensions) {
-  namespace fs = std::filesystem;
-  if (name.empty()) return {};
-  auto exists = [](const fs::path& p) {
-    std::error_code ec;
-    return fs::is_regular_file(p, ec);
-  };
-  const fs::path base(name);
-  std::vector<fs::path> candidates{base};
-  if (!base.has_extension())
-    for (const std::string& ext : extensions) candidates.emplace_back(std::string(name) + ext);
-  if (base.is_absolute()) {
-    for (const fs::path& c : candidates)
-      if (exists(c)) return c.string();
-    return {};
-  }
-  std::vector<std::string_view> dirs = split_colons(search_path);
-  if (dirs.empty()) dirs.push_back(".");
-  for (std::string_view dir : dirs) {
-    for (const fs::path& c : candidates) {
-      const fs::path p = dir == "." ? c : fs::path(dir) / c;
-      if (exists(p)) return p.string();
-    }
-  }
-  return {};
+  std::vector<std::string> dirs = rib::filters::split_search_path(search_path);
+  if (dirs.empty()) dirs.emplace_back(".");
+  return rib::filters::find_in_dirs(name, dirs, extensions);
 }
 
 Display default_display() {

@@ -81,7 +81,7 @@ using rib::filters::expand_search_path;
 // The file `name` stands for along a colon-separated search path: an absolute name as it is,
 // a relative one in each directory of the path in order ("." or an empty path: the working
 // directory). When `name` has no extension, each of `extensions` (".sl", ".slx", ...) is tried
-// after the bare name in each directory. "" when nothing exists.
+// after the bare name in each directory. "" when nothing exists (rib::filters::find_in_dirs).
 std::string find_in_search_path(std::string_view name, std::string_view search_path,
                                 const std::vector<std::string>& extensions = {});
 

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <system_error>
+#include <utility>
 
 namespace rib::filters {
 
@@ -31,29 +32,36 @@ std::string expand_search_path(std::string_view value, std::string_view previous
   return updated;
 }
 
-namespace {
-bool is_file(const fs::path& p) {
-  std::error_code ec;
-  return fs::is_regular_file(p, ec);
+std::string find_in_dirs(std::string_view name, const std::vector<std::string>& dirs,
+                         const std::vector<std::string>& extensions) {
+  if (name.empty()) return {};
+  auto is_file = [](const fs::path& p) {
+    std::error_code ec;
+    return fs::is_regular_file(p, ec);
+  };
+  const fs::path base(name);
+  std::vector<fs::path> candidates{base};
+  if (!base.has_extension())
+    for (const std::string& ext : extensions) candidates.emplace_back(std::string(name) + ext);
+  if (base.is_absolute()) {
+    for (const fs::path& c : candidates)
+      if (is_file(c)) return c.string();
+    return {};
+  }
+  for (const std::string& dir : dirs) {
+    for (const fs::path& c : candidates) {
+      const fs::path p = dir == "." ? c : fs::path(dir) / c;
+      if (is_file(p)) return p.string();
+    }
+  }
+  return {};
 }
-}  // namespace
 
 std::string find_on_search_path(const std::string& name, std::string_view path,
                                 const std::string& first_dir) {
-  if (name.empty()) return {};
-  fs::path p(name);
-  if (p.is_absolute()) return is_file(p) ? name : std::string();
-  if (!first_dir.empty()) {
-    fs::path beside = fs::path(first_dir) / p;
-    if (is_file(beside)) return beside.string();
-  } else if (is_file(p)) {
-    return name;
-  }
-  for (const std::string& entry : split_search_path(path)) {
-    fs::path candidate = entry == "." ? p : fs::path(entry) / p;
-    if (is_file(candidate)) return candidate.string();
-  }
-  return {};
+  std::vector<std::string> dirs{first_dir.empty() ? std::string(".") : first_dir};
+  for (std::string& entry : split_search_path(path)) dirs.push_back(std::move(entry));
+  return find_in_dirs(name, dirs);
 }
 
 }  // namespace rib::filters
