@@ -171,6 +171,11 @@ inline f4 splat(float x) {
 #endif
 }
 
+// Eight lanes whatever the instruction set (two halves without AVX), for the five edges of a
+// micropolygon side by side. Only in local variables: no function takes or returns one.
+using f8 = float __attribute__((vector_size(32)));
+using i8 = int32_t __attribute__((vector_size(32)));
+
 // lanes_below[n]: lanes 0 … n − 1 set.
 constexpr i4 lanes_below[5] = {
     {0, 0, 0, 0}, {-1, 0, 0, 0}, {-1, -1, 0, 0}, {-1, -1, -1, 0}, {-1, -1, -1, -1}};
@@ -239,11 +244,9 @@ struct EdgeV {
   fv b;
   fv c;
   fv threshold;
-  explicit EdgeV(const Edge& e)
-      : a(splat_v(e.a)),
-        b(splat_v(e.b)),
-        c(splat_v(e.c)),
-        threshold(splat_v(e.owns_ties ? -std::numeric_limits<float>::denorm_min() : 0.0f)) {}
+  // Edge::owns_ties as the threshold: −denorm_min when it owns its ties, else 0.
+  EdgeV(float ea, float eb, float ec, float et)
+      : a(splat_v(ea)), b(splat_v(eb)), c(splat_v(ec)), threshold(splat_v(et)) {}
   fv at(fv x, fv y) const { return a * x + b * y + c; }
   iv inside(fv e) const { return e > threshold; }
 };
@@ -586,13 +589,29 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
       if (sx0 > sx1 || sy0 > sy1) continue;
       // Bow-tie and non-planar quads: two triangles along the (i,j)–(i+1,j+1) diagonal; a
       // sample counts once even where the triangles overlap.
-      const Line l01 = make_line(p[0], p[1]);
-      const Line l12 = make_line(p[1], p[2]);
-      const Line l23 = make_line(p[2], p[3]);
-      const Line l30 = make_line(p[3], p[0]);
-      const Line l02 = make_line(p[0], p[2]);
-      const float area1 = l01.swapped ? -l01.at(p[2].x, p[2].y) : l01.at(p[2].x, p[2].y);
-      const float area2 = l02.swapped ? -l02.at(p[3].x, p[3].y) : l02.at(p[3].x, p[3].y);
+      // The lines of the edges 0→1, 1→2, 2→3, 3→0 and of the diagonal 0→2 side by side in
+      // the lanes of one vector (lanes 5–7 repeat 0→1, unused): make_line()'s operations lane
+      // by lane, the same bits as the scalar lines the general path makes below.
+      const f4 vx = {p[0].x, p[1].x, p[2].x, p[3].x};
+      const f4 vy = {p[0].y, p[1].y, p[2].y, p[3].y};
+      const f8 lpx = __builtin_shufflevector(vx, vx, 0, 1, 2, 3, 0, 0, 0, 0);
+      const f8 lpy = __builtin_shufflevector(vy, vy, 0, 1, 2, 3, 0, 0, 0, 0);
+      const f8 lqx = __builtin_shufflevector(vx, vx, 1, 2, 3, 0, 2, 1, 1, 1);
+      const f8 lqy = __builtin_shufflevector(vy, vy, 1, 2, 3, 0, 2, 1, 1, 1);
+      const i8 lswap = (lqx < lpx) | ((lqx == lpx) & (lqy < lpy));
+      const f8 lox = lswap ? lqx : lpx;
+      const f8 loy = lswap ? lqy : lpy;
+      const f8 la = loy - (lswap ? lpy : lqy);
+      const f8 lb = (lswap ? lpx : lqx) - lox;
+      const f8 lc = -(la * lox + lb * loy);
+      // Twice the signed areas: line 0→1 at corner 2 (t1, lane 0), line 0→2 at corner 3 (t2,
+      // lane 4), as Line::at with the sign of the canonical order undone.
+      const f8 ax = __builtin_shufflevector(vx, vx, 2, 2, 2, 2, 3, 3, 3, 3);
+      const f8 ay = __builtin_shufflevector(vy, vy, 2, 2, 2, 2, 3, 3, 3, 3);
+      const f8 lat = la * ax + lb * ay + lc;
+      const f8 areas = lswap ? -lat : lat;
+      const float area1 = areas[0];
+      const float area2 = areas[4];
       const bool valid1 = area1 != 0 && std::isfinite(area1);
       const bool valid2 = area2 != 0 && std::isfinite(area2);
       if (!valid1 && !valid2) {
@@ -677,11 +696,24 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
         // so its sign alone says which triangle can hold a sample. The candidates go by
         // quarters (four columns of one row, from sx0), `quarters` of them per step.
         const float orient = area1 > 0 ? 1.0f : -1.0f;
-        const EdgeV diag(directed(l02, true, p[2], p[0], orient));  // t1's edge 1
-        const EdgeV e01(directed(l01, false, p[0], p[1], orient));  // t1's edge 2
-        const EdgeV e12(directed(l12, false, p[1], p[2], orient));  // t1's edge 0
-        const EdgeV e23(directed(l23, false, p[2], p[3], orient));  // t2's edge 0
-        const EdgeV e30(directed(l30, false, p[3], p[0], orient));  // t2's edge 1
+        // directed() on the lanes: the diagonal (lane 4) runs 2 → 0, t1's edge 1, made from
+        // 0 → 2 (reversed); the others run the way they were made.
+        const i8 reversed = {0, 0, 0, 0, -1, 0, 0, 0};
+        const f8 forward = f8{} + orient;
+        const f8 sign = (lswap ^ reversed) ? -forward : forward;
+        const f8 ea = sign * la;
+        const f8 eb = sign * lb;
+        const f8 ec = sign * lc;
+        const f8 dx = (reversed ? lpx - lqx : lqx - lpx) * forward;
+        const f8 dy = (reversed ? lpy - lqy : lqy - lpy) * forward;
+        const f8 threshold = ((dy > 0) | ((dy == 0) & (dx > 0)))
+                                 ? f8{} - std::numeric_limits<float>::denorm_min()
+                                 : f8{};
+        const EdgeV diag(ea[4], eb[4], ec[4], threshold[4]);  // t1's edge 1
+        const EdgeV e01(ea[0], eb[0], ec[0], threshold[0]);   // t1's edge 2
+        const EdgeV e12(ea[1], eb[1], ec[1], threshold[1]);   // t1's edge 0
+        const EdgeV e23(ea[2], eb[2], ec[2], threshold[2]);   // t2's edge 0
+        const EdgeV e30(ea[3], eb[3], ec[3], threshold[3]);   // t2's edge 1
         const fv inv1 = splat_v(1 / std::fabs(area1));
         const fv inv2 = splat_v(1 / std::fabs(area2));
         const fv za = splat_v(z[0]);
@@ -797,6 +829,11 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
         continue;
       }
 
+      const Line l01 = make_line(p[0], p[1]);
+      const Line l12 = make_line(p[1], p[2]);
+      const Line l23 = make_line(p[2], p[3]);
+      const Line l30 = make_line(p[3], p[0]);
+      const Line l02 = make_line(p[0], p[2]);
       const Line* const lines1[3] = {&l12, &l02, &l01};
       const Line* const lines2[3] = {&l23, &l30, &l02};
       static constexpr bool rev1[3] = {false, true, false};
