@@ -377,21 +377,25 @@ void BucketHider::prepare() {
   // exactly the sub-cell columns and rows that can hold a sample inside it.
   // Per pixel from its pattern's column and row extents: rounding is monotone, so the least
   // of x + o over the offsets o is x + (the least o), the same float as the least sample.
-  col_lo_.assign(static_cast<size_t>(sub_w_), INFINITY);
-  col_hi_.assign(static_cast<size_t>(sub_w_), -INFINITY);
-  row_lo_.assign(static_cast<size_t>(sub_h_), INFINITY);
-  row_hi_.assign(static_cast<size_t>(sub_h_), -INFINITY);
+  // One sentinel at each end, −inf before the first and +inf after the last, which stops
+  // add_grid's searches without index checks (the bounds searched for are finite).
+  col_lo_.assign(static_cast<size_t>(sub_w_ + 2), INFINITY);
+  col_hi_.assign(static_cast<size_t>(sub_w_ + 2), -INFINITY);
+  row_lo_.assign(static_cast<size_t>(sub_h_ + 2), INFINITY);
+  row_hi_.assign(static_cast<size_t>(sub_h_ + 2), -INFINITY);
+  col_lo_.front() = row_lo_.front() = -INFINITY;
+  col_hi_.back() = row_hi_.back() = INFINITY;
   for (int py = 0; py < h; ++py) {
     const float fy = static_cast<float>(region_.y0 + py);
-    float* rlo = row_lo_.data() + static_cast<size_t>(py * ys);
-    float* rhi = row_hi_.data() + static_cast<size_t>(py * ys);
+    float* rlo = row_lo_.data() + 1 + static_cast<size_t>(py * ys);
+    float* rhi = row_hi_.data() + 1 + static_cast<size_t>(py * ys);
     for (int px = 0; px < w; ++px) {
       const float fx = static_cast<float>(region_.x0 + px);
       const size_t pt = static_cast<size_t>(pixel_pattern_[static_cast<size_t>(py * w + px)]);
       const float* plx = pattern_col_lo_.data() + pt * static_cast<size_t>(xs);
       const float* phx = pattern_col_hi_.data() + pt * static_cast<size_t>(xs);
-      float* clo = col_lo_.data() + static_cast<size_t>(px * xs);
-      float* chi = col_hi_.data() + static_cast<size_t>(px * xs);
+      float* clo = col_lo_.data() + 1 + static_cast<size_t>(px * xs);
+      float* chi = col_hi_.data() + 1 + static_cast<size_t>(px * xs);
       for (int si = 0; si < xs; ++si) {
         clo[si] = std::min(clo[si], fx + plx[si]);
         chi[si] = std::max(chi[si], fx + phx[si]);
@@ -531,10 +535,11 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
   const size_t* row_out = row_out_.data();
   const size_t* col_out = col_out_.data();
   const size_t sub_w = static_cast<size_t>(sub_w_);
-  const float* col_lo = col_lo_.data();
-  const float* col_hi = col_hi_.data();
-  const float* row_lo = row_lo_.data();
-  const float* row_hi = row_hi_.data();
+  // Past the sentinels (see prepare()).
+  const float* col_lo = col_lo_.data() + 1;
+  const float* col_hi = col_hi_.data() + 1;
+  const float* row_lo = row_lo_.data() + 1;
+  const float* row_hi = row_hi_.data() + 1;
   uint64_t hits = 0;
 
   for (int j = 0; j + 1 < grid.vsize; ++j) {
@@ -548,16 +553,25 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
       }
       Vec2 p[4];
       float z[4];
-      float minx = FLT_MAX, miny = FLT_MAX, maxx = -FLT_MAX, maxy = -FLT_MAX;
       for (int k = 0; k < 4; ++k) {
         const float* v = gp + static_cast<size_t>(vid[k]) * 3;
         p[k] = {v[0], v[1]};
         z[k] = vz[vid[k]];
-        minx = std::min(minx, v[0]);
-        maxx = std::max(maxx, v[0]);
-        miny = std::min(miny, v[1]);
-        maxy = std::max(maxy, v[1]);
       }
+      // The bound, x in lanes 0–3 and y in 4–7, by two rounds of pairwise min and max. The
+      // coordinates are finite, so only the sign of a zero may depend on the order, and no
+      // comparison or floor below tells −0 from +0.
+      const f4 vx = {p[0].x, p[1].x, p[2].x, p[3].x};
+      const f4 vy = {p[0].y, p[1].y, p[2].y, p[3].y};
+      const f8 vxy = __builtin_shufflevector(vx, vy, 0, 1, 2, 3, 4, 5, 6, 7);
+      const f8 vxy2 = __builtin_shufflevector(vxy, vxy, 2, 3, 0, 1, 6, 7, 4, 5);
+      const f8 lo2 = vxy2 < vxy ? vxy2 : vxy;
+      const f8 hi2 = vxy < vxy2 ? vxy2 : vxy;
+      const f8 lo4 = __builtin_shufflevector(lo2, lo2, 1, 0, 3, 2, 5, 4, 7, 6);
+      const f8 hi4 = __builtin_shufflevector(hi2, hi2, 1, 0, 3, 2, 5, 4, 7, 6);
+      const f8 lo = lo4 < lo2 ? lo4 : lo2;
+      const f8 hi = hi2 < hi4 ? hi4 : hi2;
+      const float minx = lo[0], maxx = hi[0], miny = lo[4], maxy = hi[4];
       if (grid.cull != FaceCull::none) {
         float area = 0;
         for (int k = 0; k < 4; ++k) {
@@ -575,25 +589,23 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
       // micropolygon: from the cell of each bound edge, moved while the monotone extents say
       // a neighbour may (or this one cannot) hold such a sample.
       int sx0 = std::clamp(floor_int((std::clamp(minx, rx0, rx1) - x0f) * fxs), 0, sub_w_ - 1);
-      while (sx0 > 0 && col_hi[sx0 - 1] >= minx) --sx0;
-      while (sx0 < sub_w_ && col_hi[sx0] < minx) ++sx0;
+      while (col_hi[sx0 - 1] >= minx) --sx0;
+      while (col_hi[sx0] < minx) ++sx0;
       int sx1 = std::clamp(floor_int((std::clamp(maxx, rx0, rx1) - x0f) * fxs), 0, sub_w_ - 1);
-      while (sx1 + 1 < sub_w_ && col_lo[sx1 + 1] <= maxx) ++sx1;
-      while (sx1 >= 0 && col_lo[sx1] > maxx) --sx1;
+      while (col_lo[sx1 + 1] <= maxx) ++sx1;
+      while (col_lo[sx1] > maxx) --sx1;
       int sy0 = std::clamp(floor_int((std::clamp(miny, ry0, ry1) - y0f) * fys), 0, sub_h_ - 1);
-      while (sy0 > 0 && row_hi[sy0 - 1] >= miny) --sy0;
-      while (sy0 < sub_h_ && row_hi[sy0] < miny) ++sy0;
+      while (row_hi[sy0 - 1] >= miny) --sy0;
+      while (row_hi[sy0] < miny) ++sy0;
       int sy1 = std::clamp(floor_int((std::clamp(maxy, ry0, ry1) - y0f) * fys), 0, sub_h_ - 1);
-      while (sy1 + 1 < sub_h_ && row_lo[sy1 + 1] <= maxy) ++sy1;
-      while (sy1 >= 0 && row_lo[sy1] > maxy) --sy1;
+      while (row_lo[sy1 + 1] <= maxy) ++sy1;
+      while (row_lo[sy1] > maxy) --sy1;
       if (sx0 > sx1 || sy0 > sy1) continue;
       // Bow-tie and non-planar quads: two triangles along the (i,j)–(i+1,j+1) diagonal; a
       // sample counts once even where the triangles overlap.
       // The lines of the edges 0→1, 1→2, 2→3, 3→0 and of the diagonal 0→2 side by side in
       // the lanes of one vector (lanes 5–7 repeat 0→1, unused): make_line()'s operations lane
       // by lane, the same bits as the scalar lines the general path makes below.
-      const f4 vx = {p[0].x, p[1].x, p[2].x, p[3].x};
-      const f4 vy = {p[0].y, p[1].y, p[2].y, p[3].y};
       const f8 lpx = __builtin_shufflevector(vx, vx, 0, 1, 2, 3, 0, 0, 0, 0);
       const f8 lpy = __builtin_shufflevector(vy, vy, 0, 1, 2, 3, 0, 0, 0, 0);
       const f8 lqx = __builtin_shufflevector(vx, vx, 1, 2, 3, 0, 2, 1, 1, 1);

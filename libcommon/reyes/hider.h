@@ -157,7 +157,8 @@ class BucketHider {
   std::vector<float> sample_y_;
   // col_hi_[kx]: the largest x of the samples in columns 0 … kx; col_lo_[kx]: the smallest x in
   // columns kx … end; row_hi_, row_lo_ likewise for y by rows. A sample at x ≥ minx lies in a
-  // column with col_hi_ ≥ minx, one at x ≤ maxx in a column with col_lo_ ≤ maxx.
+  // column with col_hi_ ≥ minx, one at x ≤ maxx in a column with col_lo_ ≤ maxx. Each holds
+  // one more entry at either end, −inf before column (row) 0 and +inf after the last.
   std::vector<float> col_lo_;
   std::vector<float> col_hi_;
   std::vector<float> row_lo_;
