@@ -535,6 +535,8 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
   const size_t* row_out = row_out_.data();
   const size_t* col_out = col_out_.data();
   const size_t sub_w = static_cast<size_t>(sub_w_);
+  // The first padding sample (NaN position) after the region's samples.
+  const size_t padding = static_cast<size_t>(sub_w_) * static_cast<size_t>(sub_h_);
   // Past the sentinels (see prepare()).
   const float* col_lo = col_lo_.data() + 1;
   const float* col_hi = col_hi_.data() + 1;
@@ -754,19 +756,21 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
         float* const resolved = resolved_.data();
         int ky = sy0;
         int kx = sx0;
+        // Lanes of a quarter past sx1 need no mask: their columns' samples all lie beyond
+        // maxx (col_lo_), and fail the bound test. Only a quarter running past the end of
+        // the row (into the next row's samples) does.
+        const bool row_end = sx1 + 3 >= sub_w_;
         while (ky <= sy1) {
           // The next quarters in row order (the first exists: ky <= sy1); a missing one
-          // repeats the first with no lanes.
+          // reads the NaN padding after the last sample, which fails the bound test.
           int qy[quarters];
           int qx[quarters];
-          int qn[quarters];
           size_t qk[quarters];
           for (int q = 0; q < quarters; ++q) {
             const bool present = q == 0 || ky <= sy1;
             qy[q] = present ? ky : qy[0];
             qx[q] = present ? kx : qx[0];
-            qn[q] = present ? std::min(sx1 - kx + 1, 4) : 0;
-            qk[q] = static_cast<size_t>(qy[q]) * sub_w + static_cast<size_t>(qx[q]);
+            qk[q] = present ? static_cast<size_t>(ky) * sub_w + static_cast<size_t>(kx) : padding;
             if (present) {
               kx += 4;
               if (kx > sx1) {
@@ -777,7 +781,15 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
           }
           const fv x = load_quarters(sample_x, qk);
           const fv y = load_quarters(sample_y, qk);
-          iv m = quarter_lanes(qn) & (x >= fminx) & (x <= fmaxx) & (y >= fminy) & (y <= fmaxy);
+          iv m = (x >= fminx) & (x <= fmaxx) & (y >= fminy) & (y <= fmaxy);
+          if (row_end) {
+            // Lanes past the end of the row hold the next row's samples: left out.
+            int qn[quarters];
+            for (int q = 0; q < quarters; ++q) {
+              qn[q] = qk[q] == padding ? 0 : std::clamp(sub_w_ - qx[q], 0, 4);
+            }
+            m &= quarter_lanes(qn);
+          }
           if (mask_bits_v(m) == 0) continue;
           const fv d = diag.at(x, y);
           const iv side = diag.inside(d);  // t1's side

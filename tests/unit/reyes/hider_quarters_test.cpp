@@ -262,4 +262,71 @@ TEST(HiderQuarters, NonFiniteVerticesCullTheirMicropolygonsWhereverTheyAre) {
   }
 }
 
+TEST(HiderQuarters, LatticeQuadsOfEitherOrientationMatchTheGeneralPathPastEveryRegionEdge) {
+  // The edges of a micropolygon are set up side by side in vector lanes (line, orientation,
+  // tie ownership) and its candidate columns and rows found against sentinels at the ends of
+  // the region: quads on a quarter-pixel lattice (samples of the unjittered 4 × 4 pattern lie
+  // on their horizontal, vertical and diagonal edges), wound either way (mirrored in x or y),
+  // sheared, and overhanging the region on every side, against the general path bit for bit.
+  // Each sample is covered exactly once where the grid's outline strictly contains it.
+  for (bool jitter : {false, true}) {
+    for (int mirror = 0; mirror < 4; ++mirror) {
+      reyes::HiderSettings s;
+      s.xsamples = 4;
+      s.ysamples = 4;
+      s.jitter = jitter;
+      s.seed = 3;
+      const reyes::SamplePattern pattern(4, 4, jitter, 3);
+      const reyes::PixelRect region{3, 2, 9, 7};
+      const int n = 14;
+      reyes::ShadedGrid g = reyes::ShadedGrid::sized(n + 1, n + 1);
+      for (int j = 0; j <= n; ++j) {
+        for (int i = 0; i <= n; ++i) {
+          const size_t v = static_cast<size_t>(j * (n + 1) + i);
+          const int ii = mirror & 1 ? n - i : i;
+          const int jj = mirror & 2 ? n - j : j;
+          // 0.5-pixel steps from (2, 1) to (9, 8), every other row sheared by ¼ pixel.
+          g.p[3 * v] = 2 + 0.5f * static_cast<float>(ii) + (jj % 2 ? 0.25f : 0.0f);
+          g.p[3 * v + 1] = 1 + 0.5f * static_cast<float>(jj);
+          g.p[3 * v + 2] = 5 + 0.01f * static_cast<float>(i + j);
+          for (int c = 0; c < 3; ++c) {
+            g.ci[3 * v + static_cast<size_t>(c)] = 0.25f;
+            g.oi[3 * v + static_cast<size_t>(c)] = 0.5f;
+          }
+        }
+      }
+      std::vector<float> resolved[2];
+      uint64_t hits[2] = {0, 0};
+      for (int fast = 0; fast < 2; ++fast) {
+        s.fast_paths = fast != 0;
+        reyes::BucketHider hider(s, pattern, region);
+        hider.add(g, 0);
+        hider.resolve();
+        hits[fast] = hider.stats().sample_hits;
+        for (int y = region.y0; y < region.y1; ++y) {
+          for (int x = region.x0; x < region.x1; ++x) {
+            for (int k = 0; k < 16; ++k) {
+              const float* r = hider.resolved(x, y, k);
+              // Opacity ½ once; twice would composite to ¾.
+              if (fast) {
+                EXPECT_EQ(r[opacity], 0.5f)
+                    << "jitter " << jitter << " mirror " << mirror << " " << x << "," << y;
+              }
+              resolved[fast].insert(resolved[fast].end(), r, r + hider.stride());
+            }
+          }
+        }
+      }
+      ASSERT_EQ(resolved[0].size(), resolved[1].size());
+      EXPECT_EQ(
+          std::memcmp(resolved[0].data(), resolved[1].data(), resolved[0].size() * sizeof(float)),
+          0)
+          << "jitter " << jitter << " mirror " << mirror;
+      // Every sample of the 6 × 5-pixel region, once.
+      EXPECT_EQ(hits[1], 6u * 5u * 16u);
+      EXPECT_EQ(hits[0], hits[1]);
+    }
+  }
+}
+
 }  // namespace
