@@ -521,6 +521,34 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
   }
   const float* vz = vertex_z_.data();
   const uint8_t* code = vertex_code_.data();
+  // The side codes every vertex of a row (column) of vertices shares: a row (column) of
+  // micropolygons between two such rows sharing a side lies wholly outside and is rejected by
+  // the per-micropolygon test below. Those at the ends are left out of the loops at once (the
+  // part of the grid beyond the region's edges, most of it for a grid reaching several
+  // buckets).
+  const int nv = grid.vsize;
+  int j_first = 0;
+  int j_last = nv - 2;
+  int i_first = 0;
+  int i_last = nu - 2;
+  {
+    edge_code_.assign(static_cast<size_t>(nu + nv), sides);
+    uint8_t* column_code = edge_code_.data();
+    uint8_t* row_code = column_code + nu;
+    for (int j = 0; j < nv; ++j) {
+      const uint8_t* c = code + static_cast<size_t>(j) * static_cast<size_t>(nu);
+      uint8_t all = sides;
+      for (int i = 0; i < nu; ++i) {
+        all &= c[i];
+        column_code[i] &= c[i];
+      }
+      row_code[j] = all;
+    }
+    while (j_first <= j_last && (row_code[j_first] & row_code[j_first + 1]) != 0) ++j_first;
+    while (j_last >= j_first && (row_code[j_last] & row_code[j_last + 1]) != 0) --j_last;
+    while (i_first <= i_last && (column_code[i_first] & column_code[i_first + 1]) != 0) ++i_first;
+    while (i_last >= i_first && (column_code[i_last] & column_code[i_last + 1]) != 0) --i_last;
+  }
   // Bounds are clamped to just around the region first: raster coordinates can be huge near
   // the eye.
   const float rx0 = x0f - 1;
@@ -544,8 +572,8 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
   const float* row_hi = row_hi_.data() + 1;
   uint64_t hits = 0;
 
-  for (int j = 0; j + 1 < grid.vsize; ++j) {
-    for (int i = 0; i + 1 < nu; ++i) {
+  for (int j = j_first; j <= j_last; ++j) {
+    for (int i = i_first; i <= i_last; ++i) {
       const int vid[4] = {j * nu + i, j * nu + i + 1, (j + 1) * nu + i + 1, (j + 1) * nu + i};
       const uint8_t c0 = code[vid[0]], c1 = code[vid[1]], c2 = code[vid[2]], c3 = code[vid[3]];
       if (c0 & c1 & c2 & c3 & sides) continue;

@@ -195,6 +195,7 @@ class BucketHider {
   // side codes against the region, the AOV sources and one fragment's AOV values.
   std::vector<float> vertex_z_;
   std::vector<uint8_t> vertex_code_;
+  std::vector<uint8_t> edge_code_;  // per-add(): codes shared by each column, then each row
   std::vector<const GridAov*> aov_sources_;
   std::vector<float> aov_value_;
   std::vector<int> nearest_set_;

@@ -329,4 +329,53 @@ TEST(HiderQuarters, LatticeQuadsOfEitherOrientationMatchTheGeneralPathPastEveryR
   }
 }
 
+TEST(HiderQuarters, RowsAndColumnsOutsideTheRegionAreSkippedWithTheSameCounts) {
+  // Rows and columns of micropolygons whose vertices all share a side code are left out of the
+  // loops at once: the counters and samples must be those of the per-micropolygon test. Unit
+  // micropolygons over [x0, x0 + 40] × [y0, y0 + 40] and the 16 × 16 region [0, 16)², one
+  // sample at each pixel centre: each pixel's micropolygon holds its one sample. A vertex
+  // far outside (NaN x above the region, +inf x beside it) rejects by its side like its
+  // neighbours; one with NaN y in a row crossing the region culls its four micropolygons.
+  for (const auto& [x0, y0] : {std::pair{-12, -12}, std::pair{-30, 4}, std::pair{3, -27}}) {
+    reyes::HiderSettings s;
+    s.xsamples = 1;
+    s.ysamples = 1;
+    s.jitter = false;
+    const reyes::SamplePattern pattern(1, 1, false, 0);
+    const int n = 40;
+    reyes::ShadedGrid g = reyes::ShadedGrid::sized(n + 1, n + 1);
+    for (int j = 0; j <= n; ++j) {
+      for (int i = 0; i <= n; ++i) {
+        const size_t v = static_cast<size_t>(j * (n + 1) + i);
+        g.p[3 * v] = static_cast<float>(x0 + i);
+        g.p[3 * v + 1] = static_cast<float>(y0 + j);
+        g.p[3 * v + 2] = 5;
+        for (int c = 0; c < 3; ++c) g.oi[3 * v + static_cast<size_t>(c)] = 1;
+      }
+    }
+    uint64_t expect_culled = 0;
+    // (i, j) of vertices: in a row wholly above the region, in a column wholly beside it.
+    if (y0 + 2 < 0) g.p[3 * static_cast<size_t>(2 * (n + 1) + 20)] = std::nanf("");
+    if (x0 + 38 >= 16) g.p[3 * static_cast<size_t>(20 * (n + 1) + 38)] = INFINITY;
+    // A vertex with a pixel of the region on each side of it, whatever the offset.
+    const int ci = 8 - x0;
+    const int cj = 8 - y0;
+    if (ci >= 1 && ci < n && cj >= 1 && cj < n) {
+      g.p[3 * static_cast<size_t>(cj * (n + 1) + ci) + 1] = std::nanf("");
+      expect_culled = 4;
+    }
+    reyes::BucketHider hider(s, pattern, reyes::PixelRect{0, 0, 16, 16});
+    hider.add(g, 0);
+    hider.resolve();
+    // The region's pixels the grid covers.
+    const int covered_x = std::min(16, x0 + n) - std::max(0, x0);
+    const int covered_y = std::min(16, y0 + n) - std::max(0, y0);
+    const uint64_t pixels = static_cast<uint64_t>(covered_x * covered_y);
+    EXPECT_EQ(hider.stats().culled, expect_culled) << x0 << "," << y0;
+    EXPECT_EQ(hider.stats().micropolygons, pixels - expect_culled) << x0 << "," << y0;
+    EXPECT_EQ(hider.stats().sample_hits, pixels - expect_culled) << x0 << "," << y0;
+    EXPECT_GT(pixels, 100u);
+  }
+}
+
 }  // namespace
