@@ -171,6 +171,11 @@ inline f4 splat(float x) {
 #endif
 }
 
+// Eight lanes whatever the instruction set (two halves without AVX), for the five edges of a
+// micropolygon side by side. Only in local variables: no function takes or returns one.
+using f8 = float __attribute__((vector_size(32)));
+using i8 = int32_t __attribute__((vector_size(32)));
+
 // lanes_below[n]: lanes 0 … n − 1 set.
 constexpr i4 lanes_below[5] = {
     {0, 0, 0, 0}, {-1, 0, 0, 0}, {-1, -1, 0, 0}, {-1, -1, -1, 0}, {-1, -1, -1, -1}};
@@ -239,11 +244,9 @@ struct EdgeV {
   fv b;
   fv c;
   fv threshold;
-  explicit EdgeV(const Edge& e)
-      : a(splat_v(e.a)),
-        b(splat_v(e.b)),
-        c(splat_v(e.c)),
-        threshold(splat_v(e.owns_ties ? -std::numeric_limits<float>::denorm_min() : 0.0f)) {}
+  // Edge::owns_ties as the threshold: −denorm_min when it owns its ties, else 0.
+  EdgeV(float ea, float eb, float ec, float et)
+      : a(splat_v(ea)), b(splat_v(eb)), c(splat_v(ec)), threshold(splat_v(et)) {}
   fv at(fv x, fv y) const { return a * x + b * y + c; }
   iv inside(fv e) const { return e > threshold; }
 };
@@ -374,21 +377,25 @@ void BucketHider::prepare() {
   // exactly the sub-cell columns and rows that can hold a sample inside it.
   // Per pixel from its pattern's column and row extents: rounding is monotone, so the least
   // of x + o over the offsets o is x + (the least o), the same float as the least sample.
-  col_lo_.assign(static_cast<size_t>(sub_w_), INFINITY);
-  col_hi_.assign(static_cast<size_t>(sub_w_), -INFINITY);
-  row_lo_.assign(static_cast<size_t>(sub_h_), INFINITY);
-  row_hi_.assign(static_cast<size_t>(sub_h_), -INFINITY);
+  // One sentinel at each end, −inf before the first and +inf after the last, which stops
+  // add_grid's searches without index checks (the bounds searched for are finite).
+  col_lo_.assign(static_cast<size_t>(sub_w_ + 2), INFINITY);
+  col_hi_.assign(static_cast<size_t>(sub_w_ + 2), -INFINITY);
+  row_lo_.assign(static_cast<size_t>(sub_h_ + 2), INFINITY);
+  row_hi_.assign(static_cast<size_t>(sub_h_ + 2), -INFINITY);
+  col_lo_.front() = row_lo_.front() = -INFINITY;
+  col_hi_.back() = row_hi_.back() = INFINITY;
   for (int py = 0; py < h; ++py) {
     const float fy = static_cast<float>(region_.y0 + py);
-    float* rlo = row_lo_.data() + static_cast<size_t>(py * ys);
-    float* rhi = row_hi_.data() + static_cast<size_t>(py * ys);
+    float* rlo = row_lo_.data() + 1 + static_cast<size_t>(py * ys);
+    float* rhi = row_hi_.data() + 1 + static_cast<size_t>(py * ys);
     for (int px = 0; px < w; ++px) {
       const float fx = static_cast<float>(region_.x0 + px);
       const size_t pt = static_cast<size_t>(pixel_pattern_[static_cast<size_t>(py * w + px)]);
       const float* plx = pattern_col_lo_.data() + pt * static_cast<size_t>(xs);
       const float* phx = pattern_col_hi_.data() + pt * static_cast<size_t>(xs);
-      float* clo = col_lo_.data() + static_cast<size_t>(px * xs);
-      float* chi = col_hi_.data() + static_cast<size_t>(px * xs);
+      float* clo = col_lo_.data() + 1 + static_cast<size_t>(px * xs);
+      float* chi = col_hi_.data() + 1 + static_cast<size_t>(px * xs);
       for (int si = 0; si < xs; ++si) {
         clo[si] = std::min(clo[si], fx + plx[si]);
         chi[si] = std::max(chi[si], fx + phx[si]);
@@ -514,6 +521,34 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
   }
   const float* vz = vertex_z_.data();
   const uint8_t* code = vertex_code_.data();
+  // The side codes every vertex of a row (column) of vertices shares: a row (column) of
+  // micropolygons between two such rows sharing a side lies wholly outside and is rejected by
+  // the per-micropolygon test below. Those at the ends are left out of the loops at once (the
+  // part of the grid beyond the region's edges, most of it for a grid reaching several
+  // buckets).
+  const int nv = grid.vsize;
+  int j_first = 0;
+  int j_last = nv - 2;
+  int i_first = 0;
+  int i_last = nu - 2;
+  {
+    edge_code_.assign(static_cast<size_t>(nu + nv), sides);
+    uint8_t* column_code = edge_code_.data();
+    uint8_t* row_code = column_code + nu;
+    for (int j = 0; j < nv; ++j) {
+      const uint8_t* c = code + static_cast<size_t>(j) * static_cast<size_t>(nu);
+      uint8_t all = sides;
+      for (int i = 0; i < nu; ++i) {
+        all &= c[i];
+        column_code[i] &= c[i];
+      }
+      row_code[j] = all;
+    }
+    while (j_first <= j_last && (row_code[j_first] & row_code[j_first + 1]) != 0) ++j_first;
+    while (j_last >= j_first && (row_code[j_last] & row_code[j_last + 1]) != 0) --j_last;
+    while (i_first <= i_last && (column_code[i_first] & column_code[i_first + 1]) != 0) ++i_first;
+    while (i_last >= i_first && (column_code[i_last] & column_code[i_last + 1]) != 0) --i_last;
+  }
   // Bounds are clamped to just around the region first: raster coordinates can be huge near
   // the eye.
   const float rx0 = x0f - 1;
@@ -528,14 +563,17 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
   const size_t* row_out = row_out_.data();
   const size_t* col_out = col_out_.data();
   const size_t sub_w = static_cast<size_t>(sub_w_);
-  const float* col_lo = col_lo_.data();
-  const float* col_hi = col_hi_.data();
-  const float* row_lo = row_lo_.data();
-  const float* row_hi = row_hi_.data();
+  // The first padding sample (NaN position) after the region's samples.
+  const size_t padding = static_cast<size_t>(sub_w_) * static_cast<size_t>(sub_h_);
+  // Past the sentinels (see prepare()).
+  const float* col_lo = col_lo_.data() + 1;
+  const float* col_hi = col_hi_.data() + 1;
+  const float* row_lo = row_lo_.data() + 1;
+  const float* row_hi = row_hi_.data() + 1;
   uint64_t hits = 0;
 
-  for (int j = 0; j + 1 < grid.vsize; ++j) {
-    for (int i = 0; i + 1 < nu; ++i) {
+  for (int j = j_first; j <= j_last; ++j) {
+    for (int i = i_first; i <= i_last; ++i) {
       const int vid[4] = {j * nu + i, j * nu + i + 1, (j + 1) * nu + i + 1, (j + 1) * nu + i};
       const uint8_t c0 = code[vid[0]], c1 = code[vid[1]], c2 = code[vid[2]], c3 = code[vid[3]];
       if (c0 & c1 & c2 & c3 & sides) continue;
@@ -545,16 +583,25 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
       }
       Vec2 p[4];
       float z[4];
-      float minx = FLT_MAX, miny = FLT_MAX, maxx = -FLT_MAX, maxy = -FLT_MAX;
       for (int k = 0; k < 4; ++k) {
         const float* v = gp + static_cast<size_t>(vid[k]) * 3;
         p[k] = {v[0], v[1]};
         z[k] = vz[vid[k]];
-        minx = std::min(minx, v[0]);
-        maxx = std::max(maxx, v[0]);
-        miny = std::min(miny, v[1]);
-        maxy = std::max(maxy, v[1]);
       }
+      // The bound, x in lanes 0–3 and y in 4–7, by two rounds of pairwise min and max. The
+      // coordinates are finite, so only the sign of a zero may depend on the order, and no
+      // comparison or floor below tells −0 from +0.
+      const f4 vx = {p[0].x, p[1].x, p[2].x, p[3].x};
+      const f4 vy = {p[0].y, p[1].y, p[2].y, p[3].y};
+      const f8 vxy = __builtin_shufflevector(vx, vy, 0, 1, 2, 3, 4, 5, 6, 7);
+      const f8 vxy2 = __builtin_shufflevector(vxy, vxy, 2, 3, 0, 1, 6, 7, 4, 5);
+      const f8 lo2 = vxy2 < vxy ? vxy2 : vxy;
+      const f8 hi2 = vxy < vxy2 ? vxy2 : vxy;
+      const f8 lo4 = __builtin_shufflevector(lo2, lo2, 1, 0, 3, 2, 5, 4, 7, 6);
+      const f8 hi4 = __builtin_shufflevector(hi2, hi2, 1, 0, 3, 2, 5, 4, 7, 6);
+      const f8 lo = lo4 < lo2 ? lo4 : lo2;
+      const f8 hi = hi2 < hi4 ? hi4 : hi2;
+      const float minx = lo[0], maxx = hi[0], miny = lo[4], maxy = hi[4];
       if (grid.cull != FaceCull::none) {
         float area = 0;
         for (int k = 0; k < 4; ++k) {
@@ -572,27 +619,41 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
       // micropolygon: from the cell of each bound edge, moved while the monotone extents say
       // a neighbour may (or this one cannot) hold such a sample.
       int sx0 = std::clamp(floor_int((std::clamp(minx, rx0, rx1) - x0f) * fxs), 0, sub_w_ - 1);
-      while (sx0 > 0 && col_hi[sx0 - 1] >= minx) --sx0;
-      while (sx0 < sub_w_ && col_hi[sx0] < minx) ++sx0;
+      while (col_hi[sx0 - 1] >= minx) --sx0;
+      while (col_hi[sx0] < minx) ++sx0;
       int sx1 = std::clamp(floor_int((std::clamp(maxx, rx0, rx1) - x0f) * fxs), 0, sub_w_ - 1);
-      while (sx1 + 1 < sub_w_ && col_lo[sx1 + 1] <= maxx) ++sx1;
-      while (sx1 >= 0 && col_lo[sx1] > maxx) --sx1;
+      while (col_lo[sx1 + 1] <= maxx) ++sx1;
+      while (col_lo[sx1] > maxx) --sx1;
       int sy0 = std::clamp(floor_int((std::clamp(miny, ry0, ry1) - y0f) * fys), 0, sub_h_ - 1);
-      while (sy0 > 0 && row_hi[sy0 - 1] >= miny) --sy0;
-      while (sy0 < sub_h_ && row_hi[sy0] < miny) ++sy0;
+      while (row_hi[sy0 - 1] >= miny) --sy0;
+      while (row_hi[sy0] < miny) ++sy0;
       int sy1 = std::clamp(floor_int((std::clamp(maxy, ry0, ry1) - y0f) * fys), 0, sub_h_ - 1);
-      while (sy1 + 1 < sub_h_ && row_lo[sy1 + 1] <= maxy) ++sy1;
-      while (sy1 >= 0 && row_lo[sy1] > maxy) --sy1;
+      while (row_lo[sy1 + 1] <= maxy) ++sy1;
+      while (row_lo[sy1] > maxy) --sy1;
       if (sx0 > sx1 || sy0 > sy1) continue;
       // Bow-tie and non-planar quads: two triangles along the (i,j)–(i+1,j+1) diagonal; a
       // sample counts once even where the triangles overlap.
-      const Line l01 = make_line(p[0], p[1]);
-      const Line l12 = make_line(p[1], p[2]);
-      const Line l23 = make_line(p[2], p[3]);
-      const Line l30 = make_line(p[3], p[0]);
-      const Line l02 = make_line(p[0], p[2]);
-      const float area1 = l01.swapped ? -l01.at(p[2].x, p[2].y) : l01.at(p[2].x, p[2].y);
-      const float area2 = l02.swapped ? -l02.at(p[3].x, p[3].y) : l02.at(p[3].x, p[3].y);
+      // The lines of the edges 0→1, 1→2, 2→3, 3→0 and of the diagonal 0→2 side by side in
+      // the lanes of one vector (lanes 5–7 repeat 0→1, unused): make_line()'s operations lane
+      // by lane, the same bits as the scalar lines the general path makes below.
+      const f8 lpx = __builtin_shufflevector(vx, vx, 0, 1, 2, 3, 0, 0, 0, 0);
+      const f8 lpy = __builtin_shufflevector(vy, vy, 0, 1, 2, 3, 0, 0, 0, 0);
+      const f8 lqx = __builtin_shufflevector(vx, vx, 1, 2, 3, 0, 2, 1, 1, 1);
+      const f8 lqy = __builtin_shufflevector(vy, vy, 1, 2, 3, 0, 2, 1, 1, 1);
+      const i8 lswap = (lqx < lpx) | ((lqx == lpx) & (lqy < lpy));
+      const f8 lox = lswap ? lqx : lpx;
+      const f8 loy = lswap ? lqy : lpy;
+      const f8 la = loy - (lswap ? lpy : lqy);
+      const f8 lb = (lswap ? lpx : lqx) - lox;
+      const f8 lc = -(la * lox + lb * loy);
+      // Twice the signed areas: line 0→1 at corner 2 (t1, lane 0), line 0→2 at corner 3 (t2,
+      // lane 4), as Line::at with the sign of the canonical order undone.
+      const f8 ax = __builtin_shufflevector(vx, vx, 2, 2, 2, 2, 3, 3, 3, 3);
+      const f8 ay = __builtin_shufflevector(vy, vy, 2, 2, 2, 2, 3, 3, 3, 3);
+      const f8 lat = la * ax + lb * ay + lc;
+      const f8 areas = lswap ? -lat : lat;
+      const float area1 = areas[0];
+      const float area2 = areas[4];
       const bool valid1 = area1 != 0 && std::isfinite(area1);
       const bool valid2 = area2 != 0 && std::isfinite(area2);
       if (!valid1 && !valid2) {
@@ -677,11 +738,24 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
         // so its sign alone says which triangle can hold a sample. The candidates go by
         // quarters (four columns of one row, from sx0), `quarters` of them per step.
         const float orient = area1 > 0 ? 1.0f : -1.0f;
-        const EdgeV diag(directed(l02, true, p[2], p[0], orient));  // t1's edge 1
-        const EdgeV e01(directed(l01, false, p[0], p[1], orient));  // t1's edge 2
-        const EdgeV e12(directed(l12, false, p[1], p[2], orient));  // t1's edge 0
-        const EdgeV e23(directed(l23, false, p[2], p[3], orient));  // t2's edge 0
-        const EdgeV e30(directed(l30, false, p[3], p[0], orient));  // t2's edge 1
+        // directed() on the lanes: the diagonal (lane 4) runs 2 → 0, t1's edge 1, made from
+        // 0 → 2 (reversed); the others run the way they were made.
+        const i8 reversed = {0, 0, 0, 0, -1, 0, 0, 0};
+        const f8 forward = f8{} + orient;
+        const f8 sign = (lswap ^ reversed) ? -forward : forward;
+        const f8 ea = sign * la;
+        const f8 eb = sign * lb;
+        const f8 ec = sign * lc;
+        const f8 dx = (reversed ? lpx - lqx : lqx - lpx) * forward;
+        const f8 dy = (reversed ? lpy - lqy : lqy - lpy) * forward;
+        const f8 threshold = ((dy > 0) | ((dy == 0) & (dx > 0)))
+                                 ? f8{} - std::numeric_limits<float>::denorm_min()
+                                 : f8{};
+        const EdgeV diag(ea[4], eb[4], ec[4], threshold[4]);  // t1's edge 1
+        const EdgeV e01(ea[0], eb[0], ec[0], threshold[0]);   // t1's edge 2
+        const EdgeV e12(ea[1], eb[1], ec[1], threshold[1]);   // t1's edge 0
+        const EdgeV e23(ea[2], eb[2], ec[2], threshold[2]);   // t2's edge 0
+        const EdgeV e30(ea[3], eb[3], ec[3], threshold[3]);   // t2's edge 1
         const fv inv1 = splat_v(1 / std::fabs(area1));
         const fv inv2 = splat_v(1 / std::fabs(area2));
         const fv za = splat_v(z[0]);
@@ -710,19 +784,21 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
         float* const resolved = resolved_.data();
         int ky = sy0;
         int kx = sx0;
+        // Lanes of a quarter past sx1 need no mask: their columns' samples all lie beyond
+        // maxx (col_lo_), and fail the bound test. Only a quarter running past the end of
+        // the row (into the next row's samples) does.
+        const bool row_end = sx1 + 3 >= sub_w_;
         while (ky <= sy1) {
           // The next quarters in row order (the first exists: ky <= sy1); a missing one
-          // repeats the first with no lanes.
+          // reads the NaN padding after the last sample, which fails the bound test.
           int qy[quarters];
           int qx[quarters];
-          int qn[quarters];
           size_t qk[quarters];
           for (int q = 0; q < quarters; ++q) {
             const bool present = q == 0 || ky <= sy1;
             qy[q] = present ? ky : qy[0];
             qx[q] = present ? kx : qx[0];
-            qn[q] = present ? std::min(sx1 - kx + 1, 4) : 0;
-            qk[q] = static_cast<size_t>(qy[q]) * sub_w + static_cast<size_t>(qx[q]);
+            qk[q] = present ? static_cast<size_t>(ky) * sub_w + static_cast<size_t>(kx) : padding;
             if (present) {
               kx += 4;
               if (kx > sx1) {
@@ -733,7 +809,15 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
           }
           const fv x = load_quarters(sample_x, qk);
           const fv y = load_quarters(sample_y, qk);
-          iv m = quarter_lanes(qn) & (x >= fminx) & (x <= fmaxx) & (y >= fminy) & (y <= fmaxy);
+          iv m = (x >= fminx) & (x <= fmaxx) & (y >= fminy) & (y <= fmaxy);
+          if (row_end) {
+            // Lanes past the end of the row hold the next row's samples: left out.
+            int qn[quarters];
+            for (int q = 0; q < quarters; ++q) {
+              qn[q] = qk[q] == padding ? 0 : std::clamp(sub_w_ - qx[q], 0, 4);
+            }
+            m &= quarter_lanes(qn);
+          }
           if (mask_bits_v(m) == 0) continue;
           const fv d = diag.at(x, y);
           const iv side = diag.inside(d);  // t1's side
@@ -797,6 +881,11 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
         continue;
       }
 
+      const Line l01 = make_line(p[0], p[1]);
+      const Line l12 = make_line(p[1], p[2]);
+      const Line l23 = make_line(p[2], p[3]);
+      const Line l30 = make_line(p[3], p[0]);
+      const Line l02 = make_line(p[0], p[2]);
       const Line* const lines1[3] = {&l12, &l02, &l01};
       const Line* const lines2[3] = {&l23, &l30, &l02};
       static constexpr bool rev1[3] = {false, true, false};

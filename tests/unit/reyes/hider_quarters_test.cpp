@@ -262,4 +262,120 @@ TEST(HiderQuarters, NonFiniteVerticesCullTheirMicropolygonsWhereverTheyAre) {
   }
 }
 
+TEST(HiderQuarters, LatticeQuadsOfEitherOrientationMatchTheGeneralPathPastEveryRegionEdge) {
+  // The edges of a micropolygon are set up side by side in vector lanes (line, orientation,
+  // tie ownership) and its candidate columns and rows found against sentinels at the ends of
+  // the region: quads on a quarter-pixel lattice (samples of the unjittered 4 × 4 pattern lie
+  // on their horizontal, vertical and diagonal edges), wound either way (mirrored in x or y),
+  // sheared, and overhanging the region on every side, against the general path bit for bit.
+  // Each sample is covered exactly once where the grid's outline strictly contains it.
+  for (bool jitter : {false, true}) {
+    for (int mirror = 0; mirror < 4; ++mirror) {
+      reyes::HiderSettings s;
+      s.xsamples = 4;
+      s.ysamples = 4;
+      s.jitter = jitter;
+      s.seed = 3;
+      const reyes::SamplePattern pattern(4, 4, jitter, 3);
+      const reyes::PixelRect region{3, 2, 9, 7};
+      const int n = 14;
+      reyes::ShadedGrid g = reyes::ShadedGrid::sized(n + 1, n + 1);
+      for (int j = 0; j <= n; ++j) {
+        for (int i = 0; i <= n; ++i) {
+          const size_t v = static_cast<size_t>(j * (n + 1) + i);
+          const int ii = mirror & 1 ? n - i : i;
+          const int jj = mirror & 2 ? n - j : j;
+          // 0.5-pixel steps from (2, 1) to (9, 8), every other row sheared by ¼ pixel.
+          g.p[3 * v] = 2 + 0.5f * static_cast<float>(ii) + (jj % 2 ? 0.25f : 0.0f);
+          g.p[3 * v + 1] = 1 + 0.5f * static_cast<float>(jj);
+          g.p[3 * v + 2] = 5 + 0.01f * static_cast<float>(i + j);
+          for (int c = 0; c < 3; ++c) {
+            g.ci[3 * v + static_cast<size_t>(c)] = 0.25f;
+            g.oi[3 * v + static_cast<size_t>(c)] = 0.5f;
+          }
+        }
+      }
+      std::vector<float> resolved[2];
+      uint64_t hits[2] = {0, 0};
+      for (int fast = 0; fast < 2; ++fast) {
+        s.fast_paths = fast != 0;
+        reyes::BucketHider hider(s, pattern, region);
+        hider.add(g, 0);
+        hider.resolve();
+        hits[fast] = hider.stats().sample_hits;
+        for (int y = region.y0; y < region.y1; ++y) {
+          for (int x = region.x0; x < region.x1; ++x) {
+            for (int k = 0; k < 16; ++k) {
+              const float* r = hider.resolved(x, y, k);
+              // Opacity ½ once; twice would composite to ¾.
+              if (fast) {
+                EXPECT_EQ(r[opacity], 0.5f)
+                    << "jitter " << jitter << " mirror " << mirror << " " << x << "," << y;
+              }
+              resolved[fast].insert(resolved[fast].end(), r, r + hider.stride());
+            }
+          }
+        }
+      }
+      ASSERT_EQ(resolved[0].size(), resolved[1].size());
+      EXPECT_EQ(
+          std::memcmp(resolved[0].data(), resolved[1].data(), resolved[0].size() * sizeof(float)),
+          0)
+          << "jitter " << jitter << " mirror " << mirror;
+      // Every sample of the 6 × 5-pixel region, once.
+      EXPECT_EQ(hits[1], 6u * 5u * 16u);
+      EXPECT_EQ(hits[0], hits[1]);
+    }
+  }
+}
+
+TEST(HiderQuarters, RowsAndColumnsOutsideTheRegionAreSkippedWithTheSameCounts) {
+  // Rows and columns of micropolygons whose vertices all share a side code are left out of the
+  // loops at once: the counters and samples must be those of the per-micropolygon test. Unit
+  // micropolygons over [x0, x0 + 40] × [y0, y0 + 40] and the 16 × 16 region [0, 16)², one
+  // sample at each pixel centre: each pixel's micropolygon holds its one sample. A vertex
+  // far outside (NaN x above the region, +inf x beside it) rejects by its side like its
+  // neighbours; one with NaN y in a row crossing the region culls its four micropolygons.
+  for (const auto& [x0, y0] : {std::pair{-12, -12}, std::pair{-30, 4}, std::pair{3, -27}}) {
+    reyes::HiderSettings s;
+    s.xsamples = 1;
+    s.ysamples = 1;
+    s.jitter = false;
+    const reyes::SamplePattern pattern(1, 1, false, 0);
+    const int n = 40;
+    reyes::ShadedGrid g = reyes::ShadedGrid::sized(n + 1, n + 1);
+    for (int j = 0; j <= n; ++j) {
+      for (int i = 0; i <= n; ++i) {
+        const size_t v = static_cast<size_t>(j * (n + 1) + i);
+        g.p[3 * v] = static_cast<float>(x0 + i);
+        g.p[3 * v + 1] = static_cast<float>(y0 + j);
+        g.p[3 * v + 2] = 5;
+        for (int c = 0; c < 3; ++c) g.oi[3 * v + static_cast<size_t>(c)] = 1;
+      }
+    }
+    uint64_t expect_culled = 0;
+    // (i, j) of vertices: in a row wholly above the region, in a column wholly beside it.
+    if (y0 + 2 < 0) g.p[3 * static_cast<size_t>(2 * (n + 1) + 20)] = std::nanf("");
+    if (x0 + 38 >= 16) g.p[3 * static_cast<size_t>(20 * (n + 1) + 38)] = INFINITY;
+    // A vertex with a pixel of the region on each side of it, whatever the offset.
+    const int ci = 8 - x0;
+    const int cj = 8 - y0;
+    if (ci >= 1 && ci < n && cj >= 1 && cj < n) {
+      g.p[3 * static_cast<size_t>(cj * (n + 1) + ci) + 1] = std::nanf("");
+      expect_culled = 4;
+    }
+    reyes::BucketHider hider(s, pattern, reyes::PixelRect{0, 0, 16, 16});
+    hider.add(g, 0);
+    hider.resolve();
+    // The region's pixels the grid covers.
+    const int covered_x = std::min(16, x0 + n) - std::max(0, x0);
+    const int covered_y = std::min(16, y0 + n) - std::max(0, y0);
+    const uint64_t pixels = static_cast<uint64_t>(covered_x * covered_y);
+    EXPECT_EQ(hider.stats().culled, expect_culled) << x0 << "," << y0;
+    EXPECT_EQ(hider.stats().micropolygons, pixels - expect_culled) << x0 << "," << y0;
+    EXPECT_EQ(hider.stats().sample_hits, pixels - expect_culled) << x0 << "," << y0;
+    EXPECT_GT(pixels, 100u);
+  }
+}
+
 }  // namespace
