@@ -154,6 +154,13 @@ Machine* GridRunner::light_machine(int k) {
 
 namespace {
 
+// Three floats: std::copy_n of a constant 3 compiles to a call of memmove here, once per point.
+inline void copy3(const float* from, float* to) {
+  to[0] = from[0];
+  to[1] = from[1];
+  to[2] = from[2];
+}
+
 // Copies a per-point array (`per` floats per point) into a global's storage; a uniform global
 // takes point 0. Missing storage or data is skipped (zero stays).
 void put(builtins::Value v, const std::vector<float>& data, int per, int n) {
@@ -176,6 +183,10 @@ void put_uniform(builtins::Value v, const float* data, int per, int n) {
   if (v.f == nullptr) return;
   const int copies = v.type.is_varying() ? n : 1;
   const int take = std::min(per, v.type.floats());
+  if (take == 3) {
+    for (int i = 0; i < copies; ++i) copy3(data, v.at(i));
+    return;
+  }
   for (int i = 0; i < copies; ++i) std::copy_n(data, take, v.at(i));
 }
 
@@ -186,7 +197,7 @@ void get(builtins::Value v, std::vector<float>& out, int n) {
   } else if (v.stride == 3) {
     std::memcpy(out.data(), v.f, sizeof(float) * 3 * static_cast<size_t>(n));
   } else {
-    for (int i = 0; i < n; ++i) std::copy_n(v.at(i), 3, out.data() + 3 * i);
+    for (int i = 0; i < n; ++i) copy3(v.at(i), out.data() + 3 * i);
   }
 }
 
@@ -367,7 +378,7 @@ const LightSample* GridRunner::evaluate(Light& l, const builtins::Value& positio
     if (position.stride == 3) {
       std::memcpy(pos.data(), position.f, sizeof(float) * 3 * static_cast<size_t>(n));
     } else {
-      for (int i = 0; i < n; ++i) std::copy_n(position.at(i), 3, pos.data() + 3 * i);
+      for (int i = 0; i < n; ++i) copy3(position.at(i), pos.data() + 3 * i);
     }
   }
   if (!l.machine) {
@@ -389,7 +400,7 @@ const LightSample* GridRunner::evaluate(Light& l, const builtins::Value& positio
     builtins::Value sn = caller_->global(Global::N);
     builtins::Value ln = m.global(Global::N);
     if (sn.f != nullptr && ln.f != nullptr) {
-      for (int i = 0; i < (ln.type.is_varying() ? n : 1); ++i) std::copy_n(sn.at(i), 3, ln.at(i));
+      for (int i = 0; i < (ln.type.is_varying() ? n : 1); ++i) copy3(sn.at(i), ln.at(i));
     }
   }
   Machine* saved = caller_;
@@ -404,7 +415,7 @@ const LightSample* GridRunner::evaluate(Light& l, const builtins::Value& positio
       // A solar light's L is often the same at every point: the same bits give the same
       // result, so copying the previous point's is exact.
       if (i > 0 && std::memcmp(a, a - 3, sizeof(float) * 3) == 0) {
-        std::copy_n(l.unit.data() + 3 * (i - 1), 3, l.unit.data() + 3 * i);
+        copy3(l.unit.data() + 3 * (i - 1), l.unit.data() + 3 * i);
         continue;
       }
       const float len = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);

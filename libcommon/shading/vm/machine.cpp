@@ -12,6 +12,13 @@ namespace {
 
 using ir::is_control;
 
+// Three floats: std::copy_n of a constant 3 compiles to a call of memmove here, once per point.
+inline void copy3(const float* from, float* to) {
+  to[0] = from[0];
+  to[1] = from[1];
+  to[2] = from[2];
+}
+
 // The hidden globals every machine keeps (the lighting code and the runner need them even
 // when the program does not name them).
 struct HiddenGlobal {
@@ -751,8 +758,8 @@ bool Machine::next_light(Frame& f) {
         q[1] = -l[1];
         q[2] = -l[2];
       }
-      if (vCl.f != nullptr) std::copy_n(ls->Cl + 3 * i, 3, vCl.at(i));
-      if (vOl.f != nullptr) std::copy_n(ls->Ol + 3 * i, 3, vOl.at(i));
+      if (vCl.f != nullptr) copy3(ls->Cl + 3 * i, vCl.at(i));
+      if (vOl.f != nullptr) copy3(ls->Ol + 3 * i, vOl.at(i));
     });
     current_light_ = ls->machine;
     return true;
@@ -776,7 +783,7 @@ void Machine::do_illuminate(const Step& s, bool solar) {
     float* l = vL.at(i);
     if (solar) {
       if (axis != nullptr) {
-        std::copy_n(axis->f + static_cast<ptrdiff_t>(i) * axis->stride, 3, l);
+        copy3(axis->f + static_cast<ptrdiff_t>(i) * axis->stride, l);
       } else {
         const float* n = vN.at(i);
         l[0] = -n[0];
