@@ -53,8 +53,70 @@ void Machine::ambient(builtins::CallContext& ctx, const builtins::Value& result)
   if (!opt_.environment->ambient(global(Global::P), ctx.mask, scratch_f_.data())) return;
   for (int i = 0; i < ctx.count; ++i) {
     if (!ctx.active(i)) continue;
-    std::copy_n(scratch_f_.data() + 3 * i, 3, result.at(i));
+    const float* a = scratch_f_.data() + 3 * i;
+    float* r = result.at(i);
+    r[0] = a[0];  // not std::copy_n: that is a call of memmove per point here
+    r[1] = a[1];
+    r[2] = a[2];
   }
+}
+
+namespace {
+
+// One light's contribution to the result at the running points (ctx.mask) it reaches, for one
+// lobe kind (a template argument, so each kind gets its own loop without per-point branches on
+// it). `below`: specular bases under it give exactly 0 (see specular_zero_below).
+template <int Kind>
+void add_light(const builtins::CallContext& ctx, const builtins::Value& result,
+               const LightSample& ls, const float* nn, const float* vn,
+               const builtins::Value& param, float w, float exponent0, float below) {
+  const bool uniform_param = param.stride == 0;
+  for (int i = 0; i < ctx.count; ++i) {
+    if ((ctx.mask != nullptr && !ctx.mask[i]) || !ls.lit[i]) continue;
+    const float* Ln = ls.Ln + 3 * i;
+    const float* Nn = nn + 3 * i;
+    const float cosine = dot3(Ln, Nn);
+    if (cosine < 0.0f) continue;  // outside the PI/2 cone about N
+    float f = 0.0f;
+    if constexpr (Kind == kDiffuse) {
+      f = cosine;
+    } else if constexpr (Kind == kSpecular) {
+      const float* Vn = vn + 3 * i;
+      const float h[3] = {Ln[0] + Vn[0], Ln[1] + Vn[1], Ln[2] + Vn[2]};
+      const float hl = std::sqrt(dot3(h, h));
+      const float nh = hl > 0.0f ? dot3(Nn, h) / hl : 0.0f;
+      const float b = std::max(0.0f, nh);
+      if (uniform_param) {
+        f = b < below ? 0.0f : std::pow(b, exponent0);
+      } else {
+        f = std::pow(b, lobe_exponent(ctx.specular_model, param.at(i)[0]));
+      }
+    } else {
+      // R = reflect(-V, N) = -V + 2 (V.N) N
+      const float* Vn = vn + 3 * i;
+      const float p = param.at(i)[0];
+      const float d = dot3(Vn, Nn);
+      const float R[3] = {-Vn[0] + 2 * d * Nn[0], -Vn[1] + 2 * d * Nn[1], -Vn[2] + 2 * d * Nn[2]};
+      f = std::pow(std::max(0.0f, dot3(R, Ln)), p);
+    }
+    const float* cl = ls.Cl + 3 * i;
+    float* r = result.at(i);
+    const float k = w * f;
+    r[0] += k * cl[0];
+    r[1] += k * cl[1];
+    r[2] += k * cl[2];
+  }
+}
+
+}  // namespace
+
+float specular_zero_below(float exponent) {
+  // powf(x, e) is 0 once e * log2(x) <= -150 (glibc's powf returns its underflow there; the
+  // exact value is below half the smallest denormal). The bound keeps 10 binades of margin for
+  // the rounding of the bound itself and of powf's internal log, so every base below it gets
+  // exactly the 0 powf would return.
+  if (!(exponent > 0.0f) || !std::isfinite(exponent)) return 0.0f;
+  return static_cast<float>(std::exp2(-160.0 / static_cast<double>(exponent)));
 }
 
 void Machine::light_loop(builtins::CallContext& ctx, const builtins::Value& result,
@@ -74,47 +136,28 @@ void Machine::light_loop(builtins::CallContext& ctx, const builtins::Value& resu
     normalize3(N.at(i), nn + 3 * i);
     if (kind != kDiffuse) normalize3(V.at(i), vn + 3 * i);
   }
+  // The lobe exponent of a uniform roughness, and the bases whose power is 0, once per call.
+  float exponent0 = 0.0f, below = 0.0f;
+  if (kind == kSpecular) {
+    exponent0 = lobe_exponent(ctx.specular_model, param.at(0)[0]);
+    below = specular_zero_below(exponent0);
+  }
   for (int li = 0; li < nlights; ++li) {
     const float w =
         kind == kDiffuse ? env->light_diffuse_weight(li) : env->light_specular_weight(li);
     if (w == 0.0f) continue;
     const LightSample* ls = env->light(li, position);
     if (ls == nullptr) continue;
-    const bool uniform_param = param.stride == 0;
-    const float exponent0 =
-        kind == kSpecular ? lobe_exponent(ctx.specular_model, param.at(0)[0]) : 0.0f;
-    for (int i = 0; i < ctx.count; ++i) {
-      if ((ctx.mask != nullptr && !ctx.mask[i]) || !ls->lit[i]) continue;
-      const float* Ln = ls->Ln + 3 * i;
-      const float* Nn = nn + 3 * i;
-      const float cosine = dot3(Ln, Nn);
-      if (cosine < 0.0f) continue;  // outside the PI/2 cone about N
-      float f = 0.0f;
-      if (kind == kDiffuse) {
-        f = cosine;
-      } else {
-        const float* Vn = vn + 3 * i;
-        const float p = param.at(i)[0];
-        if (kind == kSpecular) {
-          const float h[3] = {Ln[0] + Vn[0], Ln[1] + Vn[1], Ln[2] + Vn[2]};
-          const float hl = std::sqrt(dot3(h, h));
-          const float nh = hl > 0.0f ? dot3(Nn, h) / hl : 0.0f;
-          const float e = uniform_param ? exponent0 : lobe_exponent(ctx.specular_model, p);
-          f = std::pow(std::max(0.0f, nh), e);
-        } else {
-          // R = reflect(-V, N) = -V + 2 (V.N) N
-          const float d = dot3(Vn, Nn);
-          const float R[3] = {-Vn[0] + 2 * d * Nn[0], -Vn[1] + 2 * d * Nn[1],
-                              -Vn[2] + 2 * d * Nn[2]};
-          f = std::pow(std::max(0.0f, dot3(R, Ln)), p);
-        }
-      }
-      const float* cl = ls->Cl + 3 * i;
-      float* r = result.at(i);
-      const float k = w * f;
-      r[0] += k * cl[0];
-      r[1] += k * cl[1];
-      r[2] += k * cl[2];
+    switch (kind) {
+      case kDiffuse:
+        add_light<kDiffuse>(ctx, result, *ls, nn, vn, param, w, exponent0, below);
+        break;
+      case kSpecular:
+        add_light<kSpecular>(ctx, result, *ls, nn, vn, param, w, exponent0, below);
+        break;
+      default:
+        add_light<kPhong>(ctx, result, *ls, nn, vn, param, w, exponent0, below);
+        break;
     }
   }
 }

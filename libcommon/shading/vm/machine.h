@@ -153,6 +153,11 @@ class Environment {
   virtual Machine* shader(std::string_view type) = 0;
 };
 
+// The specular lobe base below which std::pow(base, exponent) is exactly +0 (its result would
+// underflow by ten binades or more), so specular() need not call it there; 0 when `exponent` is
+// not a positive finite number (no base is skipped).
+float specular_zero_below(float exponent);
+
 // Grid-wide inputs of a run besides the globals.
 struct RunOptions {
   Services* services = nullptr;
