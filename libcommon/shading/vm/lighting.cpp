@@ -2,6 +2,8 @@
 // the Machine. The lights themselves are run by the Environment (grid_runner.cpp).
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "shading/vm/machine.h"
 
@@ -65,12 +67,11 @@ namespace {
 
 // One light's contribution to the result at the running points (ctx.mask) it reaches, for one
 // lobe kind (a template argument, so each kind gets its own loop without per-point branches on
-// it). `below`: specular bases under it give exactly 0 (see specular_zero_below).
+// it).
 template <int Kind>
 void add_light(const builtins::CallContext& ctx, const builtins::Value& result,
                const LightSample& ls, const float* nn, const float* vn,
-               const builtins::Value& param, float w, float exponent0, float below) {
-  const bool uniform_param = param.stride == 0;
+               const builtins::Value& param, float w) {
   for (int i = 0; i < ctx.count; ++i) {
     if ((ctx.mask != nullptr && !ctx.mask[i]) || !ls.lit[i]) continue;
     const float* Ln = ls.Ln + 3 * i;
@@ -86,11 +87,7 @@ void add_light(const builtins::CallContext& ctx, const builtins::Value& result,
       const float hl = std::sqrt(dot3(h, h));
       const float nh = hl > 0.0f ? dot3(Nn, h) / hl : 0.0f;
       const float b = std::max(0.0f, nh);
-      if (uniform_param) {
-        f = b < below ? 0.0f : std::pow(b, exponent0);
-      } else {
-        f = std::pow(b, lobe_exponent(ctx.specular_model, param.at(i)[0]));
-      }
+      f = std::pow(b, lobe_exponent(ctx.specular_model, param.at(i)[0]));
     } else {
       // R = reflect(-V, N) = -V + 2 (V.N) N
       const float* Vn = vn + 3 * i;
@@ -105,6 +102,65 @@ void add_light(const builtins::CallContext& ctx, const builtins::Value& result,
     r[0] += k * cl[0];
     r[1] += k * cl[1];
     r[2] += k * cl[2];
+  }
+}
+
+// `keep` ? x : +0, with the division that made x done at every point: as a branch (the compiler
+// may not divide where the source does not, for the floating-point flags) the loops around it do
+// not vectorize.
+inline float or_zero(bool keep, float x) {
+  uint32_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  bits &= 0u - static_cast<uint32_t>(keep);
+  std::memcpy(&x, &bits, sizeof bits);
+  return x;
+}
+
+// add_light<kSpecular> for a uniform exponent, in two passes: the cosines and lobe bases of every
+// point first, without branches (the compiler vectorizes it; the same operations in the same
+// order as the one-point loop, so the same floats; what it computes at points that do not run
+// is never read), then the powers and sums at the points that run. `scratch`: 2 × ctx.count
+// floats. Bases under `below` give exactly 0 (specular_zero_below).
+void add_specular(const builtins::CallContext& ctx, const builtins::Value& result,
+                  const LightSample& ls, const float* __restrict nn, const float* __restrict vn,
+                  float w, float exponent, float below, float* __restrict scratch) {
+  const int n = ctx.count;
+  float* __restrict cosines = scratch;
+  float* __restrict bases = scratch + n;
+  const float* __restrict ln = ls.Ln;
+  for (int i = 0; i < n; ++i) {
+    const float* Ln = ln + 3 * i;
+    const float* Nn = nn + 3 * i;
+    const float* Vn = vn + 3 * i;
+    cosines[i] = Ln[0] * Nn[0] + Ln[1] * Nn[1] + Ln[2] * Nn[2];
+    const float h0 = Ln[0] + Vn[0], h1 = Ln[1] + Vn[1], h2 = Ln[2] + Vn[2];
+    const float hl = std::sqrt(h0 * h0 + h1 * h1 + h2 * h2);
+    const float nh = or_zero(hl > 0.0f, (Nn[0] * h0 + Nn[1] * h1 + Nn[2] * h2) / hl);
+    bases[i] = 0.0f < nh ? nh : 0.0f;  // std::max(0.0f, nh)
+  }
+  for (int i = 0; i < n; ++i) {
+    if ((ctx.mask != nullptr && !ctx.mask[i]) || !ls.lit[i]) continue;
+    if (cosines[i] < 0.0f) continue;  // outside the PI/2 cone about N
+    const float b = bases[i];
+    const float f = b < below ? 0.0f : std::pow(b, exponent);
+    const float* cl = ls.Cl + 3 * i;
+    float* r = result.at(i);
+    const float k = w * f;
+    r[0] += k * cl[0];
+    r[1] += k * cl[1];
+    r[2] += k * cl[2];
+  }
+}
+
+// Unit vectors of `count` points of a varying triple (normalize3 of each), without branches.
+void normalize_all(const float* __restrict a, float* __restrict out, int count) {
+  for (int i = 0; i < count; ++i) {
+    const float* p = a + 3 * i;
+    const float len = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    const float k = or_zero(len > 0.0f, 1.0f / len);
+    out[3 * i] = p[0] * k;
+    out[3 * i + 1] = p[1] * k;
+    out[3 * i + 2] = p[2] * k;
   }
 }
 
@@ -128,13 +184,22 @@ void Machine::light_loop(builtins::CallContext& ctx, const builtins::Value& resu
   const builtins::Value position = global(Global::P);
   const int nlights = env->light_count();
   // Unit N and V once per point, not once per light.
-  scratch_f_.resize(static_cast<size_t>(ctx.count) * 6);
+  scratch_f_.resize(static_cast<size_t>(ctx.count) * 8);
   float* nn = scratch_f_.data();
   float* vn = nn + static_cast<size_t>(ctx.count) * 3;
-  for (int i = 0; i < ctx.count; ++i) {
-    if (!ctx.active(i)) continue;
-    normalize3(N.at(i), nn + 3 * i);
-    if (kind != kDiffuse) normalize3(V.at(i), vn + 3 * i);
+  float* more = vn + static_cast<size_t>(ctx.count) * 3;
+  // Varying N and V of every point: all points at once, those that do not run too (their
+  // values are never read); uniform ones point by point.
+  const bool flat_n = N.stride == 3 && ctx.count == npoints_;
+  const bool flat_v = kind == kDiffuse || (V.stride == 3 && ctx.count == npoints_);
+  if (flat_n) normalize_all(N.f, nn, ctx.count);
+  if (kind != kDiffuse && flat_v) normalize_all(V.f, vn, ctx.count);
+  if (!flat_n || !flat_v) {
+    for (int i = 0; i < ctx.count; ++i) {
+      if (!ctx.active(i)) continue;
+      if (!flat_n) normalize3(N.at(i), nn + 3 * i);
+      if (!flat_v) normalize3(V.at(i), vn + 3 * i);
+    }
   }
   // The lobe exponent of a uniform roughness, and the bases whose power is 0, once per call.
   float exponent0 = 0.0f, below = 0.0f;
@@ -150,13 +215,17 @@ void Machine::light_loop(builtins::CallContext& ctx, const builtins::Value& resu
     if (ls == nullptr) continue;
     switch (kind) {
       case kDiffuse:
-        add_light<kDiffuse>(ctx, result, *ls, nn, vn, param, w, exponent0, below);
+        add_light<kDiffuse>(ctx, result, *ls, nn, vn, param, w);
         break;
       case kSpecular:
-        add_light<kSpecular>(ctx, result, *ls, nn, vn, param, w, exponent0, below);
+        if (param.stride == 0) {
+          add_specular(ctx, result, *ls, nn, vn, w, exponent0, below, more);
+        } else {
+          add_light<kSpecular>(ctx, result, *ls, nn, vn, param, w);
+        }
         break;
       default:
-        add_light<kPhong>(ctx, result, *ls, nn, vn, param, w, exponent0, below);
+        add_light<kPhong>(ctx, result, *ls, nn, vn, param, w);
         break;
     }
   }
