@@ -1,6 +1,9 @@
 // The geometric builtins of shading.md 2.2 (transforms and depth are in transforms.cpp; area
 // and calculatenormal, which read the grid, in derivatives.cpp).
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
 
 #include "shading/builtins/families.h"
 #include "shading/builtins/kernel_util.h"
@@ -46,8 +49,50 @@ V3f normalized(const V3f& v) {
   return l > 0 ? v / l : V3f(0, 0, 0);
 }
 
+// `keep` ? x : +0, with the division that made x done at every point: as a branch (the compiler
+// may not divide where the source does not, for the floating-point flags) the loop around it
+// does not vectorize.
+inline float or_zero(bool keep, float x) {
+  uint32_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  bits &= 0u - static_cast<uint32_t>(keep);
+  std::memcpy(&x, &bits, sizeof bits);
+  return x;
+}
+
+// Every point runs and both operands are varying triples of their own storage.
+bool flat_triples(const CallContext& ctx, const Value& out, const Value& in) {
+  return ctx.mask == nullptr && ctx.count == ctx.npoints && out.stride == 3 && in.stride == 3 &&
+         out.f != in.f;
+}
+
 void k_normalize(CallContext& ctx, const Value* a, int) {
-  for_each_point(ctx, [&](int i) { store3(a[0].at(i), normalized(load3(a[1].at(i)))); });
+  if (!flat_triples(ctx, a[0], a[1])) {
+    for_each_point(ctx, [&](int i) { store3(a[0].at(i), normalized(load3(a[1].at(i)))); });
+    return;
+  }
+  // normalized() of the whole grid without branches (vectorized): v / |v|, the same operations
+  // in the same order. Imath's length() takes another path below 2 * FLT_MIN (and NaN takes
+  // neither): those points are done again by normalized() itself.
+  const float* __restrict src = a[1].f;
+  float* __restrict dst = a[0].f;
+  constexpr float kTiny = 2.0f * std::numeric_limits<float>::min();
+  int tiny = 0;
+  for (int i = 0; i < ctx.count; ++i) {
+    const float x = src[3 * i], y = src[3 * i + 1], z = src[3 * i + 2];
+    const float l2 = x * x + y * y + z * z;
+    const float l = std::sqrt(l2);
+    const bool keep = l > 0.0f;
+    dst[3 * i] = or_zero(keep, x / l);
+    dst[3 * i + 1] = or_zero(keep, y / l);
+    dst[3 * i + 2] = or_zero(keep, z / l);
+    tiny |= static_cast<int>(l2 < kTiny);
+  }
+  if (tiny == 0) return;
+  for (int i = 0; i < ctx.count; ++i) {
+    const V3f v = load3(src + 3 * i);
+    if (v.dot(v) < kTiny) store3(dst + 3 * i, normalized(v));
+  }
 }
 
 void k_distance(CallContext& ctx, const Value* a, int) {
@@ -88,6 +133,30 @@ float sign_plus(float x) {
 // itself.
 void k_faceforward2(CallContext& ctx, const Value* a, int) {
   const bool have_ng = ctx.Ng.f != nullptr;
+  if (ctx.mask == nullptr && ctx.count == ctx.npoints && a[0].stride == 3 && a[1].stride == 3 &&
+      a[2].stride == 3 && (!have_ng || ctx.Ng.stride == 3)) {
+    // The loop below over the whole grid without branches (vectorized), the same operations.
+    // Each point reads only its own values before writing them: the result may be an operand.
+    const float* n3 = a[1].f;
+    const float* d3 = a[2].f;
+    const float* g3 = have_ng ? ctx.Ng.f : a[1].f;
+    float* o3 = a[0].f;
+    for (int i = 0; i < ctx.count; ++i) {
+      const float nx = n3[3 * i], ny = n3[3 * i + 1], nz = n3[3 * i + 2];
+      const float dx = d3[3 * i], dy = d3[3 * i + 1], dz = d3[3 * i + 2];
+      float gx = g3[3 * i], gy = g3[3 * i + 1], gz = g3[3 * i + 2];
+      const bool zero = gx * gx + gy * gy + gz * gz == 0;
+      gx = zero ? nx : gx;
+      gy = zero ? ny : gy;
+      gz = zero ? nz : gz;
+      const float s =
+          sign_plus(nx * gx + ny * gy + nz * gz) * sign_plus(-(dx * gx + dy * gy + dz * gz));
+      o3[3 * i] = nx * s;
+      o3[3 * i + 1] = ny * s;
+      o3[3 * i + 2] = nz * s;
+    }
+    return;
+  }
   for_each_point(ctx, [&](int i) {
     const V3f n = load3(a[1].at(i)), dir = load3(a[2].at(i));
     V3f ng = have_ng ? load3(ctx.Ng.at(i)) : n;
