@@ -50,11 +50,12 @@ list(APPEND sources ${standard_shaders_cpp})
 add_library(common STATIC ${sources})
 target_include_directories(common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(common PRIVATE ${RIBKIT_WARNINGS})
-# The per-point loops of the lighting functions and of normalize() take square roots of sums of squares (never
-# negative); with errno set by sqrt of a negative number each sqrt is a branch, and the loops do
-# not vectorize. The library never reads errno, and sqrt is exact either way (same floats).
+# The per-point loops of the lighting functions, of normalize() and of the lights' unit L take
+# square roots of sums of squares (never negative); with errno set by sqrt of a negative number
+# each sqrt is a branch, and the loops do not vectorize. The library never reads errno, and sqrt is exact either way (same floats).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/shading/vm/lighting.cpp
                             ${CMAKE_CURRENT_SOURCE_DIR}/shading/builtins/geometric.cpp
+                            ${CMAKE_CURRENT_SOURCE_DIR}/shading/vm/grid_runner.cpp
                             PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 target_link_libraries(common PUBLIC common_image ZLIB::ZLIB Imath::Imath Threads::Threads)
 if(TARGET CLI11::CLI11)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 namespace shading::vm {
@@ -410,19 +411,22 @@ const LightSample* GridRunner::evaluate(Light& l, const builtins::Value& positio
   l.sample.L = m.global(Global::L).f;
   l.unit.resize(static_cast<size_t>(n) * 3);
   if (l.sample.L != nullptr) {
+    // Every point without branches (the compiler vectorizes it): k = len > 0 ? -1 / len : 0
+    // as a bit mask over the quotient, which is computed everywhere.
+    const float* __restrict a = l.sample.L;
+    float* __restrict u = l.unit.data();
     for (int i = 0; i < n; ++i) {
-      const float* a = l.sample.L + 3 * i;
-      // A solar light's L is often the same at every point: the same bits give the same
-      // result, so copying the previous point's is exact.
-      if (i > 0 && std::memcmp(a, a - 3, sizeof(float) * 3) == 0) {
-        copy3(l.unit.data() + 3 * (i - 1), l.unit.data() + 3 * i);
-        continue;
-      }
-      const float len = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-      const float k = len > 0.0f ? -1.0f / len : 0.0f;
-      l.unit[3 * i] = a[0] * k;
-      l.unit[3 * i + 1] = a[1] * k;
-      l.unit[3 * i + 2] = a[2] * k;
+      const float x = a[3 * i], y = a[3 * i + 1], z = a[3 * i + 2];
+      const float len = std::sqrt(x * x + y * y + z * z);
+      const float q = -1.0f / len;
+      uint32_t bits;
+      std::memcpy(&bits, &q, sizeof bits);
+      bits &= 0u - static_cast<uint32_t>(len > 0.0f);
+      float k;
+      std::memcpy(&k, &bits, sizeof bits);
+      u[3 * i] = x * k;
+      u[3 * i + 1] = y * k;
+      u[3 * i + 2] = z * k;
     }
   }
   l.sample.Ln = l.unit.data();

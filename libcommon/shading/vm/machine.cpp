@@ -778,6 +778,25 @@ void Machine::do_illuminate(const Step& s, bool solar) {
     axis = &slots_[s.operands[k]];
     angle = &slots_[s.operands[k + 1]];
   }
+  if (solar && all_ && vL.stride == 3 && (axis != nullptr || vN.stride == 3)) {
+    // Every point runs and stays running (solar has no cone test): the loop below without the
+    // per-point tests.
+    float* l = vL.f;
+    if (axis != nullptr) {
+      const float* ax = axis->f;
+      const ptrdiff_t st = axis->stride;
+      for (int i = 0; i < npoints_; ++i) {
+        l[3 * i] = ax[i * st];
+        l[3 * i + 1] = ax[i * st + 1];
+        l[3 * i + 2] = ax[i * st + 2];
+      }
+    } else {
+      const float* nv = vN.f;
+      for (int i = 0; i < 3 * npoints_; ++i) l[i] = -nv[i];
+    }
+    std::fill(lit_.begin(), lit_.end(), 1);
+    return;
+  }
   for (int i = 0; i < npoints_; ++i) {
     if (!cur_[i]) continue;
     float* l = vL.at(i);
