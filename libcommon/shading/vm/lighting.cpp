@@ -116,10 +116,21 @@ inline float or_zero(bool keep, float x) {
   return x;
 }
 
+// `take` ? x : y by bits, for the same reason.
+inline float pick(bool take, float x, float y) {
+  uint32_t a, b;
+  std::memcpy(&a, &x, sizeof a);
+  std::memcpy(&b, &y, sizeof b);
+  const uint32_t m = 0u - static_cast<uint32_t>(take);
+  a = (a & m) | (b & ~m);
+  std::memcpy(&x, &a, sizeof a);
+  return x;
+}
+
 // add_light<kSpecular> for a uniform exponent, in two passes: the cosines and lobe bases of every
 // point first, without branches (the compiler vectorizes it; the same operations in the same
 // order as the one-point loop, so the same floats; what it computes at points that do not run
-// is never read), then the powers and sums at the points that run. `scratch`: 2 × ctx.count
+// is never read), then the powers and sums at the points that run. `scratch`: 3 × ctx.count
 // floats. Bases under `below` give exactly 0 (specular_zero_below).
 void add_specular(const builtins::CallContext& ctx, const builtins::Value& result,
                   const LightSample& ls, const float* __restrict nn, const float* __restrict vn,
@@ -138,6 +149,29 @@ void add_specular(const builtins::CallContext& ctx, const builtins::Value& resul
     const float nh = or_zero(hl > 0.0f, (Nn[0] * h0 + Nn[1] * h1 + Nn[2] * h2) / hl);
     bases[i] = 0.0f < nh ? nh : 0.0f;  // std::max(0.0f, nh)
   }
+  if (ctx.mask == nullptr && result.stride == 3) {
+    // Every point runs: the powers where they are needed, then the sums of every point without
+    // branches (vectorized; a point the light does not reach keeps its sum).
+    float* __restrict powers = scratch + 2 * n;
+    const uint8_t* lit = ls.lit;
+    for (int i = 0; i < n; ++i) {
+      const bool on = lit[i] && !(cosines[i] < 0.0f) && !(bases[i] < below);
+      powers[i] = on ? std::pow(bases[i], exponent) : 0.0f;
+    }
+    const float* __restrict cl = ls.Cl;
+    float* __restrict r = result.f;
+    for (int i = 0; i < n; ++i) {
+      const bool on = (lit[i] != 0) & !(cosines[i] < 0.0f);  // & : no branch
+      const float k = w * powers[i];
+      const float r0 = r[3 * i] + k * cl[3 * i];
+      const float r1 = r[3 * i + 1] + k * cl[3 * i + 1];
+      const float r2 = r[3 * i + 2] + k * cl[3 * i + 2];
+      r[3 * i] = pick(on, r0, r[3 * i]);
+      r[3 * i + 1] = pick(on, r1, r[3 * i + 1]);
+      r[3 * i + 2] = pick(on, r2, r[3 * i + 2]);
+    }
+    return;
+  }
   for (int i = 0; i < n; ++i) {
     if ((ctx.mask != nullptr && !ctx.mask[i]) || !ls.lit[i]) continue;
     if (cosines[i] < 0.0f) continue;  // outside the PI/2 cone about N
@@ -149,6 +183,28 @@ void add_specular(const builtins::CallContext& ctx, const builtins::Value& resul
     r[0] += k * cl[0];
     r[1] += k * cl[1];
     r[2] += k * cl[2];
+  }
+}
+
+// add_light<kDiffuse> when every point runs and the result is varying: the same sums without
+// branches (vectorized); a point outside the light or its cone keeps its sum.
+void add_diffuse_everywhere(int n, float* __restrict r, const LightSample& ls,
+                            const float* __restrict nn, float w) {
+  const float* __restrict ln = ls.Ln;
+  const float* __restrict cl = ls.Cl;
+  const uint8_t* lit = ls.lit;
+  for (int i = 0; i < n; ++i) {
+    const float* Ln = ln + 3 * i;
+    const float* Nn = nn + 3 * i;
+    const float cosine = Ln[0] * Nn[0] + Ln[1] * Nn[1] + Ln[2] * Nn[2];
+    const bool on = (lit[i] != 0) & !(cosine < 0.0f);  // & : no branch
+    const float k = w * cosine;
+    const float r0 = r[3 * i] + k * cl[3 * i];
+    const float r1 = r[3 * i + 1] + k * cl[3 * i + 1];
+    const float r2 = r[3 * i + 2] + k * cl[3 * i + 2];
+    r[3 * i] = pick(on, r0, r[3 * i]);
+    r[3 * i + 1] = pick(on, r1, r[3 * i + 1]);
+    r[3 * i + 2] = pick(on, r2, r[3 * i + 2]);
   }
 }
 
@@ -184,7 +240,7 @@ void Machine::light_loop(builtins::CallContext& ctx, const builtins::Value& resu
   const builtins::Value position = global(Global::P);
   const int nlights = env->light_count();
   // Unit N and V once per point, not once per light.
-  scratch_f_.resize(static_cast<size_t>(ctx.count) * 8);
+  scratch_f_.resize(static_cast<size_t>(ctx.count) * 9);
   float* nn = scratch_f_.data();
   float* vn = nn + static_cast<size_t>(ctx.count) * 3;
   float* more = vn + static_cast<size_t>(ctx.count) * 3;
@@ -215,7 +271,11 @@ void Machine::light_loop(builtins::CallContext& ctx, const builtins::Value& resu
     if (ls == nullptr) continue;
     switch (kind) {
       case kDiffuse:
-        add_light<kDiffuse>(ctx, result, *ls, nn, vn, param, w);
+        if (ctx.mask == nullptr && result.stride == 3) {
+          add_diffuse_everywhere(ctx.count, result.f, *ls, nn, w);
+        } else {
+          add_light<kDiffuse>(ctx, result, *ls, nn, vn, param, w);
+        }
         break;
       case kSpecular:
         if (param.stride == 0) {

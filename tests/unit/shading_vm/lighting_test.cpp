@@ -97,4 +97,53 @@ TEST(VmLighting, SpecularEqualsThePowerFormulaBitForBit) {
   EXPECT_GT(lit, 5);
 }
 
+TEST(VmLighting, WholeGridSumsEqualThoseOfSomePoints) {
+  // diffuse() and specular() with every point running (branch-free loops) and with half of
+  // them (point by point) give the same floats; two lights, one reaching only part of the grid.
+  base::CollectingSink sink;
+  base::Diagnostics diag{sink};
+  Services services;
+  auto make = [&](const char* source) {
+    auto program = front::compile_string(source, "t.sl", {}, diag);
+    EXPECT_TRUE(program);
+    auto shader = std::make_shared<const vm::Shader>(program, diag);
+    return vm::instantiate(shader, {}, Imath::M44f(), &services, diag, {});
+  };
+  auto surface = make(
+      "surface s(float r = 0.2) { vector V = -normalize(I);"
+      " color a = diffuse(N) + specular(N, V, r); color b = 0;"
+      " if (u > 0.5) b = diffuse(N) + specular(N, V, r); Ci = a; Oi = b; }");
+  auto near = make("light a() { solar(vector(0.3, -0.2, 1), 0) { Cl = color(1, 0.5, 0.25); } }");
+  auto cone =
+      make("light c() { illuminate(point(0, 0, -1), vector(0, 0, 1), 0.6) { Cl = 3 / (L . L); } }");
+  ASSERT_TRUE(surface && near && cone);
+  vm::ShaderSet set;
+  set.surface = surface.get();
+  set.lights = {near.get(), cone.get()};
+  constexpr int kW = 24, kH = 9;
+  auto g = vm::GridGlobals::harness_default(kW, kH);
+  for (int k = 0; k < kW * kH; ++k) {
+    const float t = 3.0f * (g.u[k] - 0.5f), p = 2.0f * (g.v[k] - 0.5f);
+    g.N[3 * k] = g.Ng[3 * k] = std::sin(t);
+    g.N[3 * k + 1] = g.Ng[3 * k + 1] = p;
+    g.N[3 * k + 2] = g.Ng[3 * k + 2] = -std::cos(t);
+  }
+  vm::GridRunner runner(set, kW, kH);
+  vm::RunOptions o;
+  o.services = &services;
+  o.diagnostics = &diag;
+  ASSERT_TRUE(runner.run(g, o));
+  int compared = 0, lit = 0;
+  for (int k = 0; k < kW * kH; ++k) {
+    if (!(g.u[k] > 0.5f)) continue;
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(runner.Ci()[3 * k + c], runner.Oi()[3 * k + c]) << k << " " << c;
+      if (runner.Ci()[3 * k + c] > 0.0f) ++lit;
+    }
+    ++compared;
+  }
+  EXPECT_GT(compared, 50);
+  EXPECT_GT(lit, 50);
+}
+
 }  // namespace
