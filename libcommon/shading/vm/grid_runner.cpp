@@ -185,7 +185,14 @@ void put_uniform(builtins::Value v, const float* data, int per, int n) {
   const int copies = v.type.is_varying() ? n : 1;
   const int take = std::min(per, v.type.floats());
   if (take == 3) {
-    for (int i = 0; i < copies; ++i) copy3(data, v.at(i));
+    // The three values in locals: `data` might alias the storage, and would be read again.
+    const float x = data[0], y = data[1], z = data[2];
+    for (int i = 0; i < copies; ++i) {
+      float* q = v.at(i);
+      q[0] = x;
+      q[1] = y;
+      q[2] = z;
+    }
     return;
   }
   for (int i = 0; i < copies; ++i) std::copy_n(data, take, v.at(i));

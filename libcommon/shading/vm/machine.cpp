@@ -386,6 +386,10 @@ void Machine::set_initial(bool zero) {
     builtins::Value v = global(one);
     if (v.f == nullptr) continue;
     const int copies = v.type.is_varying() ? npoints_ : 1;
+    if (v.stride == 3 || copies == 1) {  // contiguous: one fill
+      std::fill_n(v.f, static_cast<size_t>(copies) * 3, 1.0f);
+      continue;
+    }
     for (int i = 0; i < copies; ++i) {
       float* q = v.at(i);
       q[0] = q[1] = q[2] = 1.0f;
