@@ -51,7 +51,10 @@ enum LobeKind { kDiffuse, kSpecular, kPhong };
 void Machine::ambient(builtins::CallContext& ctx, const builtins::Value& result) {
   zero_result(ctx, result);
   if (opt_.environment == nullptr) return;
-  scratch_f_.resize(static_cast<size_t>(npoints_) * 3);
+  // Grown, never shrunk: resize() after a smaller grid would zero the difference again.
+  if (scratch_f_.size() < static_cast<size_t>(npoints_) * 3) {
+    scratch_f_.resize(static_cast<size_t>(npoints_) * 3);
+  }
   if (!opt_.environment->ambient(global(Global::P), ctx.mask, scratch_f_.data())) return;
   for (int i = 0; i < ctx.count; ++i) {
     if (!ctx.active(i)) continue;
@@ -240,7 +243,10 @@ void Machine::light_loop(builtins::CallContext& ctx, const builtins::Value& resu
   const builtins::Value position = global(Global::P);
   const int nlights = env->light_count();
   // Unit N and V once per point, not once per light.
-  scratch_f_.resize(static_cast<size_t>(ctx.count) * 9);
+  // Grown, never shrunk (see ambient()); every value is written before it is read.
+  if (scratch_f_.size() < static_cast<size_t>(ctx.count) * 9) {
+    scratch_f_.resize(static_cast<size_t>(ctx.count) * 9);
+  }
   float* nn = scratch_f_.data();
   float* vn = nn + static_cast<size_t>(ctx.count) * 3;
   float* more = vn + static_cast<size_t>(ctx.count) * 3;
