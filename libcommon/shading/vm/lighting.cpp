@@ -2,6 +2,8 @@
 // the Machine. The lights themselves are run by the Environment (grid_runner.cpp).
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "shading/vm/machine.h"
 
@@ -49,12 +51,187 @@ enum LobeKind { kDiffuse, kSpecular, kPhong };
 void Machine::ambient(builtins::CallContext& ctx, const builtins::Value& result) {
   zero_result(ctx, result);
   if (opt_.environment == nullptr) return;
-  scratch_f_.resize(static_cast<size_t>(npoints_) * 3);
+  // Grown, never shrunk: resize() after a smaller grid would zero the difference again.
+  if (scratch_f_.size() < static_cast<size_t>(npoints_) * 3) {
+    scratch_f_.resize(static_cast<size_t>(npoints_) * 3);
+  }
   if (!opt_.environment->ambient(global(Global::P), ctx.mask, scratch_f_.data())) return;
   for (int i = 0; i < ctx.count; ++i) {
     if (!ctx.active(i)) continue;
-    std::copy_n(scratch_f_.data() + 3 * i, 3, result.at(i));
+    const float* a = scratch_f_.data() + 3 * i;
+    float* r = result.at(i);
+    r[0] = a[0];  // not std::copy_n: that is a call of memmove per point here
+    r[1] = a[1];
+    r[2] = a[2];
   }
+}
+
+namespace {
+
+// One light's contribution to the result at the running points (ctx.mask) it reaches, for one
+// lobe kind (a template argument, so each kind gets its own loop without per-point branches on
+// it).
+template <int Kind>
+void add_light(const builtins::CallContext& ctx, const builtins::Value& result,
+               const LightSample& ls, const float* nn, const float* vn,
+               const builtins::Value& param, float w) {
+  for (int i = 0; i < ctx.count; ++i) {
+    if ((ctx.mask != nullptr && !ctx.mask[i]) || !ls.lit[i]) continue;
+    const float* Ln = ls.Ln + 3 * i;
+    const float* Nn = nn + 3 * i;
+    const float cosine = dot3(Ln, Nn);
+    if (cosine < 0.0f) continue;  // outside the PI/2 cone about N
+    float f = 0.0f;
+    if constexpr (Kind == kDiffuse) {
+      f = cosine;
+    } else if constexpr (Kind == kSpecular) {
+      const float* Vn = vn + 3 * i;
+      const float h[3] = {Ln[0] + Vn[0], Ln[1] + Vn[1], Ln[2] + Vn[2]};
+      const float hl = std::sqrt(dot3(h, h));
+      const float nh = hl > 0.0f ? dot3(Nn, h) / hl : 0.0f;
+      const float b = std::max(0.0f, nh);
+      f = std::pow(b, lobe_exponent(ctx.specular_model, param.at(i)[0]));
+    } else {
+      // R = reflect(-V, N) = -V + 2 (V.N) N
+      const float* Vn = vn + 3 * i;
+      const float p = param.at(i)[0];
+      const float d = dot3(Vn, Nn);
+      const float R[3] = {-Vn[0] + 2 * d * Nn[0], -Vn[1] + 2 * d * Nn[1], -Vn[2] + 2 * d * Nn[2]};
+      f = std::pow(std::max(0.0f, dot3(R, Ln)), p);
+    }
+    const float* cl = ls.Cl + 3 * i;
+    float* r = result.at(i);
+    const float k = w * f;
+    r[0] += k * cl[0];
+    r[1] += k * cl[1];
+    r[2] += k * cl[2];
+  }
+}
+
+// `keep` ? x : +0, with the division that made x done at every point: as a branch (the compiler
+// may not divide where the source does not, for the floating-point flags) the loops around it do
+// not vectorize.
+inline float or_zero(bool keep, float x) {
+  uint32_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  bits &= 0u - static_cast<uint32_t>(keep);
+  std::memcpy(&x, &bits, sizeof bits);
+  return x;
+}
+
+// `take` ? x : y by bits, for the same reason.
+inline float pick(bool take, float x, float y) {
+  uint32_t a, b;
+  std::memcpy(&a, &x, sizeof a);
+  std::memcpy(&b, &y, sizeof b);
+  const uint32_t m = 0u - static_cast<uint32_t>(take);
+  a = (a & m) | (b & ~m);
+  std::memcpy(&x, &a, sizeof a);
+  return x;
+}
+
+// add_light<kSpecular> for a uniform exponent, in two passes: the cosines and lobe bases of every
+// point first, without branches (the compiler vectorizes it; the same operations in the same
+// order as the one-point loop, so the same floats; what it computes at points that do not run
+// is never read), then the powers and sums at the points that run. `scratch`: 3 × ctx.count
+// floats. Bases under `below` give exactly 0 (specular_zero_below).
+void add_specular(const builtins::CallContext& ctx, const builtins::Value& result,
+                  const LightSample& ls, const float* __restrict nn, const float* __restrict vn,
+                  float w, float exponent, float below, float* __restrict scratch) {
+  const int n = ctx.count;
+  float* __restrict cosines = scratch;
+  float* __restrict bases = scratch + n;
+  const float* __restrict ln = ls.Ln;
+  for (int i = 0; i < n; ++i) {
+    const float* Ln = ln + 3 * i;
+    const float* Nn = nn + 3 * i;
+    const float* Vn = vn + 3 * i;
+    cosines[i] = Ln[0] * Nn[0] + Ln[1] * Nn[1] + Ln[2] * Nn[2];
+    const float h0 = Ln[0] + Vn[0], h1 = Ln[1] + Vn[1], h2 = Ln[2] + Vn[2];
+    const float hl = std::sqrt(h0 * h0 + h1 * h1 + h2 * h2);
+    const float nh = or_zero(hl > 0.0f, (Nn[0] * h0 + Nn[1] * h1 + Nn[2] * h2) / hl);
+    bases[i] = 0.0f < nh ? nh : 0.0f;  // std::max(0.0f, nh)
+  }
+  if (ctx.mask == nullptr && result.stride == 3) {
+    // Every point runs: the powers where they are needed, then the sums of every point without
+    // branches (vectorized; a point the light does not reach keeps its sum).
+    float* __restrict powers = scratch + 2 * n;
+    const uint8_t* lit = ls.lit;
+    for (int i = 0; i < n; ++i) {
+      const bool on = lit[i] && !(cosines[i] < 0.0f) && !(bases[i] < below);
+      powers[i] = on ? std::pow(bases[i], exponent) : 0.0f;
+    }
+    const float* __restrict cl = ls.Cl;
+    float* __restrict r = result.f;
+    for (int i = 0; i < n; ++i) {
+      const bool on = (lit[i] != 0) & !(cosines[i] < 0.0f);  // & : no branch
+      const float k = w * powers[i];
+      const float r0 = r[3 * i] + k * cl[3 * i];
+      const float r1 = r[3 * i + 1] + k * cl[3 * i + 1];
+      const float r2 = r[3 * i + 2] + k * cl[3 * i + 2];
+      r[3 * i] = pick(on, r0, r[3 * i]);
+      r[3 * i + 1] = pick(on, r1, r[3 * i + 1]);
+      r[3 * i + 2] = pick(on, r2, r[3 * i + 2]);
+    }
+    return;
+  }
+  for (int i = 0; i < n; ++i) {
+    if ((ctx.mask != nullptr && !ctx.mask[i]) || !ls.lit[i]) continue;
+    if (cosines[i] < 0.0f) continue;  // outside the PI/2 cone about N
+    const float b = bases[i];
+    const float f = b < below ? 0.0f : std::pow(b, exponent);
+    const float* cl = ls.Cl + 3 * i;
+    float* r = result.at(i);
+    const float k = w * f;
+    r[0] += k * cl[0];
+    r[1] += k * cl[1];
+    r[2] += k * cl[2];
+  }
+}
+
+// add_light<kDiffuse> when every point runs and the result is varying: the same sums without
+// branches (vectorized); a point outside the light or its cone keeps its sum.
+void add_diffuse_everywhere(int n, float* __restrict r, const LightSample& ls,
+                            const float* __restrict nn, float w) {
+  const float* __restrict ln = ls.Ln;
+  const float* __restrict cl = ls.Cl;
+  const uint8_t* lit = ls.lit;
+  for (int i = 0; i < n; ++i) {
+    const float* Ln = ln + 3 * i;
+    const float* Nn = nn + 3 * i;
+    const float cosine = Ln[0] * Nn[0] + Ln[1] * Nn[1] + Ln[2] * Nn[2];
+    const bool on = (lit[i] != 0) & !(cosine < 0.0f);  // & : no branch
+    const float k = w * cosine;
+    const float r0 = r[3 * i] + k * cl[3 * i];
+    const float r1 = r[3 * i + 1] + k * cl[3 * i + 1];
+    const float r2 = r[3 * i + 2] + k * cl[3 * i + 2];
+    r[3 * i] = pick(on, r0, r[3 * i]);
+    r[3 * i + 1] = pick(on, r1, r[3 * i + 1]);
+    r[3 * i + 2] = pick(on, r2, r[3 * i + 2]);
+  }
+}
+
+// Unit vectors of `count` points of a varying triple (normalize3 of each), without branches.
+void normalize_all(const float* __restrict a, float* __restrict out, int count) {
+  for (int i = 0; i < count; ++i) {
+    const float* p = a + 3 * i;
+    const float len = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    const float k = or_zero(len > 0.0f, 1.0f / len);
+    out[3 * i] = p[0] * k;
+    out[3 * i + 1] = p[1] * k;
+    out[3 * i + 2] = p[2] * k;
+  }
+}
+
+}  // namespace
+
+float specular_zero_below(float exponent) {
+  // powf(x, e) is 0 once e * log2(x) <= -150 (glibc's powf returns its underflow there; the
+  // exact value is below half the smallest denormal). The bound keeps 10 binades of margin for
+  // the rounding of the bound itself and of powf's internal log, so every base below it gets
+  // exactly the 0 powf would return.
+  if (!(exponent > 0.0f) || !std::isfinite(exponent)) return 0.0f;
+  return static_cast<float>(std::exp2(-160.0 / static_cast<double>(exponent)));
 }
 
 void Machine::light_loop(builtins::CallContext& ctx, const builtins::Value& result,
@@ -66,13 +243,31 @@ void Machine::light_loop(builtins::CallContext& ctx, const builtins::Value& resu
   const builtins::Value position = global(Global::P);
   const int nlights = env->light_count();
   // Unit N and V once per point, not once per light.
-  scratch_f_.resize(static_cast<size_t>(ctx.count) * 6);
+  // Grown, never shrunk (see ambient()); every value is written before it is read.
+  if (scratch_f_.size() < static_cast<size_t>(ctx.count) * 9) {
+    scratch_f_.resize(static_cast<size_t>(ctx.count) * 9);
+  }
   float* nn = scratch_f_.data();
   float* vn = nn + static_cast<size_t>(ctx.count) * 3;
-  for (int i = 0; i < ctx.count; ++i) {
-    if (!ctx.active(i)) continue;
-    normalize3(N.at(i), nn + 3 * i);
-    if (kind != kDiffuse) normalize3(V.at(i), vn + 3 * i);
+  float* more = vn + static_cast<size_t>(ctx.count) * 3;
+  // Varying N and V of every point: all points at once, those that do not run too (their
+  // values are never read); uniform ones point by point.
+  const bool flat_n = N.stride == 3 && ctx.count == npoints_;
+  const bool flat_v = kind == kDiffuse || (V.stride == 3 && ctx.count == npoints_);
+  if (flat_n) normalize_all(N.f, nn, ctx.count);
+  if (kind != kDiffuse && flat_v) normalize_all(V.f, vn, ctx.count);
+  if (!flat_n || !flat_v) {
+    for (int i = 0; i < ctx.count; ++i) {
+      if (!ctx.active(i)) continue;
+      if (!flat_n) normalize3(N.at(i), nn + 3 * i);
+      if (!flat_v) normalize3(V.at(i), vn + 3 * i);
+    }
+  }
+  // The lobe exponent of a uniform roughness, and the bases whose power is 0, once per call.
+  float exponent0 = 0.0f, below = 0.0f;
+  if (kind == kSpecular) {
+    exponent0 = lobe_exponent(ctx.specular_model, param.at(0)[0]);
+    below = specular_zero_below(exponent0);
   }
   for (int li = 0; li < nlights; ++li) {
     const float w =
@@ -80,41 +275,24 @@ void Machine::light_loop(builtins::CallContext& ctx, const builtins::Value& resu
     if (w == 0.0f) continue;
     const LightSample* ls = env->light(li, position);
     if (ls == nullptr) continue;
-    const bool uniform_param = param.stride == 0;
-    const float exponent0 =
-        kind == kSpecular ? lobe_exponent(ctx.specular_model, param.at(0)[0]) : 0.0f;
-    for (int i = 0; i < ctx.count; ++i) {
-      if ((ctx.mask != nullptr && !ctx.mask[i]) || !ls->lit[i]) continue;
-      const float* Ln = ls->Ln + 3 * i;
-      const float* Nn = nn + 3 * i;
-      const float cosine = dot3(Ln, Nn);
-      if (cosine < 0.0f) continue;  // outside the PI/2 cone about N
-      float f = 0.0f;
-      if (kind == kDiffuse) {
-        f = cosine;
-      } else {
-        const float* Vn = vn + 3 * i;
-        const float p = param.at(i)[0];
-        if (kind == kSpecular) {
-          const float h[3] = {Ln[0] + Vn[0], Ln[1] + Vn[1], Ln[2] + Vn[2]};
-          const float hl = std::sqrt(dot3(h, h));
-          const float nh = hl > 0.0f ? dot3(Nn, h) / hl : 0.0f;
-          const float e = uniform_param ? exponent0 : lobe_exponent(ctx.specular_model, p);
-          f = std::pow(std::max(0.0f, nh), e);
+    switch (kind) {
+      case kDiffuse:
+        if (ctx.mask == nullptr && result.stride == 3) {
+          add_diffuse_everywhere(ctx.count, result.f, *ls, nn, w);
         } else {
-          // R = reflect(-V, N) = -V + 2 (V.N) N
-          const float d = dot3(Vn, Nn);
-          const float R[3] = {-Vn[0] + 2 * d * Nn[0], -Vn[1] + 2 * d * Nn[1],
-                              -Vn[2] + 2 * d * Nn[2]};
-          f = std::pow(std::max(0.0f, dot3(R, Ln)), p);
+          add_light<kDiffuse>(ctx, result, *ls, nn, vn, param, w);
         }
-      }
-      const float* cl = ls->Cl + 3 * i;
-      float* r = result.at(i);
-      const float k = w * f;
-      r[0] += k * cl[0];
-      r[1] += k * cl[1];
-      r[2] += k * cl[2];
+        break;
+      case kSpecular:
+        if (param.stride == 0) {
+          add_specular(ctx, result, *ls, nn, vn, w, exponent0, below, more);
+        } else {
+          add_light<kSpecular>(ctx, result, *ls, nn, vn, param, w);
+        }
+        break;
+      default:
+        add_light<kPhong>(ctx, result, *ls, nn, vn, param, w);
+        break;
     }
   }
 }

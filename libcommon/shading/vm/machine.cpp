@@ -12,6 +12,13 @@ namespace {
 
 using ir::is_control;
 
+// Three floats: std::copy_n of a constant 3 compiles to a call of memmove here, once per point.
+inline void copy3(const float* from, float* to) {
+  to[0] = from[0];
+  to[1] = from[1];
+  to[2] = from[2];
+}
+
 // The hidden globals every machine keeps (the lighting code and the runner need them even
 // when the program does not name them).
 struct HiddenGlobal {
@@ -379,6 +386,10 @@ void Machine::set_initial(bool zero) {
     builtins::Value v = global(one);
     if (v.f == nullptr) continue;
     const int copies = v.type.is_varying() ? npoints_ : 1;
+    if (v.stride == 3 || copies == 1) {  // contiguous: one fill
+      std::fill_n(v.f, static_cast<size_t>(copies) * 3, 1.0f);
+      continue;
+    }
     for (int i = 0; i < copies; ++i) {
       float* q = v.at(i);
       q[0] = q[1] = q[2] = 1.0f;
@@ -751,8 +762,8 @@ bool Machine::next_light(Frame& f) {
         q[1] = -l[1];
         q[2] = -l[2];
       }
-      if (vCl.f != nullptr) std::copy_n(ls->Cl + 3 * i, 3, vCl.at(i));
-      if (vOl.f != nullptr) std::copy_n(ls->Ol + 3 * i, 3, vOl.at(i));
+      if (vCl.f != nullptr) copy3(ls->Cl + 3 * i, vCl.at(i));
+      if (vOl.f != nullptr) copy3(ls->Ol + 3 * i, vOl.at(i));
     });
     current_light_ = ls->machine;
     return true;
@@ -771,12 +782,31 @@ void Machine::do_illuminate(const Step& s, bool solar) {
     axis = &slots_[s.operands[k]];
     angle = &slots_[s.operands[k + 1]];
   }
+  if (solar && all_ && vL.stride == 3 && (axis != nullptr || vN.stride == 3)) {
+    // Every point runs and stays running (solar has no cone test): the loop below without the
+    // per-point tests.
+    float* l = vL.f;
+    if (axis != nullptr) {
+      const float* ax = axis->f;
+      const ptrdiff_t st = axis->stride;
+      for (int i = 0; i < npoints_; ++i) {
+        l[3 * i] = ax[i * st];
+        l[3 * i + 1] = ax[i * st + 1];
+        l[3 * i + 2] = ax[i * st + 2];
+      }
+    } else {
+      const float* nv = vN.f;
+      for (int i = 0; i < 3 * npoints_; ++i) l[i] = -nv[i];
+    }
+    std::fill(lit_.begin(), lit_.end(), 1);
+    return;
+  }
   for (int i = 0; i < npoints_; ++i) {
     if (!cur_[i]) continue;
     float* l = vL.at(i);
     if (solar) {
       if (axis != nullptr) {
-        std::copy_n(axis->f + static_cast<ptrdiff_t>(i) * axis->stride, 3, l);
+        copy3(axis->f + static_cast<ptrdiff_t>(i) * axis->stride, l);
       } else {
         const float* n = vN.at(i);
         l[0] = -n[0];
