@@ -17,8 +17,9 @@
 
 namespace image {
 
-// Raised whenever Backend changes; a module built from other sources is refused.
-constexpr int kBackendAbi = 1;
+// Raised whenever Backend or the module's entry points (image/module.h) change; a module built
+// from other sources is refused. 2: the module exports ribkit_image_shutdown too.
+constexpr int kBackendAbi = 2;
 
 class Backend {
  public:

@@ -14,7 +14,11 @@ ModuleBackend::ModuleBackend(std::string path)
 ModuleBackend::~ModuleBackend() {
   // The future of std::async joins its thread when the last copy goes; waiting here makes that
   // explicit.
-  if (loaded_.valid()) loaded_.wait();
+  if (!loaded_.valid()) return;
+  loaded_.wait();
+  // The pools' threads end here, while the program is still in main, not during exit.
+  const Loaded& l = loaded_.get();
+  if (l.backend && l.shutdown) l.shutdown(used_.load() ? 1 : 0);
 }
 
 ModuleBackend::Loaded ModuleBackend::load(const std::string& path) {
@@ -42,13 +46,22 @@ ModuleBackend::Loaded ModuleBackend::load(const std::string& path) {
     result.error = "not a ribkit_image module (no ribkit_image_backend)";
     return result;
   }
+  using Shutdown = void (*)(int);
+  auto shutdown = reinterpret_cast<Shutdown>(dlsym(handle, "ribkit_image_shutdown"));
   result.backend = entry(kBackendAbi);
-  if (!result.backend) result.error = "built from other ribkit sources (another kBackendAbi)";
+  // A module without the shutdown entry predates kBackendAbi 2 and refuses it above anyway.
+  if (!result.backend || !shutdown) {
+    result.backend = nullptr;
+    result.error = "built from other ribkit sources (another kBackendAbi)";
+    return result;
+  }
+  result.shutdown = shutdown;
   return result;
 }
 
 const Backend& ModuleBackend::loaded() const {
   const Loaded& l = loaded_.get();
+  used_.store(true);
   if (!l.backend) throw ImageError("image: cannot load " + path_ + ": " + l.error);
   return *l.backend;
 }

@@ -5,6 +5,7 @@
 // MakeTexture) — by then the load has usually overlapped parsing and rendering.
 #pragma once
 
+#include <atomic>
 #include <future>
 #include <string>
 
@@ -17,7 +18,9 @@ class ModuleBackend final : public Backend {
   // Starts loading the shared object at `path` (see module_path()) on a background thread.
   explicit ModuleBackend(std::string path);
   // Waits for the load if it is still running (the process must not exit in the middle of
-  // dlopen). The module is never unloaded: OpenImageIO's own state lives until exit.
+  // dlopen), then, when the module loaded, stops the thread pools of its libraries (log4cplus,
+  // OpenEXR, OpenImageIO: ribkit_image_shutdown), so that no pool thread is left running at
+  // exit. The module is never unloaded: OpenImageIO's own state lives until exit.
   ~ModuleBackend() override;
   ModuleBackend(const ModuleBackend&) = delete;
   ModuleBackend& operator=(const ModuleBackend&) = delete;
@@ -47,12 +50,14 @@ class ModuleBackend final : public Backend {
  private:
   struct Loaded {
     const Backend* backend = nullptr;
-    std::string error;  // why backend is nullptr
+    void (*shutdown)(int) = nullptr;  // the module's ribkit_image_shutdown
+    std::string error;                // why backend is nullptr
   };
   static Loaded load(const std::string& path);
 
   std::string path_;
   std::shared_future<Loaded> loaded_;
+  mutable std::atomic<bool> used_{false};  // whether loaded() was called (the shutdown's `used`)
 };
 
 // Where the build puts the module for the running program: "<directory of

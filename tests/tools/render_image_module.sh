@@ -16,7 +16,8 @@ check "readelf reads render" grep -q NEEDED dynamic
 check "render has no DT_NEEDED on OpenImageIO" test "$(grep -c OpenImageIO dynamic)" -eq 0
 check "the module is built beside bin/" test -f "$bin/../lib/ribkit_image.so"
 nm -D --defined-only "$bin/../lib/ribkit_image.so" | awk '{print $3}' >exported
-check "the module exports ribkit_image_backend alone" test "$(cat exported)" = ribkit_image_backend
+check "the module exports ribkit_image_backend and ribkit_image_shutdown alone" \
+  test "$(sort exported | tr '\n' ' ')" = "ribkit_image_backend ribkit_image_shutdown "
 
 # Through the module: a file display, a texture made by MakeTexture and looked up.
 "$render" -o sphere.tif --resolution 64x48 "$seed/28_minimal_sphere.rib" 2>err

@@ -3,9 +3,11 @@
 // functions), plus the failures a missing or foreign module gives.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include "image/backend.h"
 #include "image/image.h"
@@ -39,6 +41,30 @@ image::Image ramp() {
     for (int x = 0; x < 3; ++x)
       for (int c = 0; c < 3; ++c) img.at(x, y, c) = static_cast<float>(x + 10 * y + c) / 64.0f;
   return img;
+}
+
+// The threads in this process (/proc/self/task).
+int thread_count() {
+  int n = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator("/proc/self/task")) ++n;
+  return n;
+}
+
+// ~ModuleBackend stops the pools the module's libraries start (log4cplus's at load, OpenEXR's
+// at an EXR write, OpenImageIO's at a TIFF write): afterwards only this thread is left (the
+// pool threads OpenImageIO 2.4 detaches end on their own: waited for up to 5 s).
+TEST_F(ModuleTest, NoPoolThreadOutlivesTheBackend) {
+  {
+    const image::ModuleBackend module(kModule);
+    module.write(file("ramp.exr"), ramp(), {});
+    module.write(file("ramp.tif"), ramp(), {});
+  }
+  int n = thread_count();
+  for (int k = 0; k < 500 && n > 1; ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    n = thread_count();
+  }
+  EXPECT_EQ(n, 1);
 }
 
 TEST_F(ModuleTest, WritesThroughTheModuleWhatTheLinkedCodeReadsBack) {
