@@ -40,10 +40,9 @@ PixelRect crop_rect(int xres, int yres, const std::array<float, 4>& crop) {
 namespace {
 
 // Asks the kernel to back [p, p + bytes) with transparent huge pages where it can (Linux,
-// "madvise" mode). A framebuffer at film resolution is tens of MB: zeroing it in 4 KiB pages
-// costs thousands of page faults, on the main thread before any bucket starts (about 0.2 s of
-// CPU for 1800 × 1200 on a virtual machine), in 2 MiB pages a few dozen. Only a hint: nothing
-// changes where it is not honoured.
+// "madvise" mode). A framebuffer at film resolution is tens of MB: faulting it in 4 KiB pages
+// costs thousands of page faults, in 2 MiB pages a few dozen. Only a hint: nothing changes
+// where it is not honoured.
 void advise_huge_pages(void* p, size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   constexpr uintptr_t huge = uintptr_t{2} << 20;
@@ -85,9 +84,12 @@ BucketRenderer::BucketRenderer(const RenderSettings& settings)
   const size_t floats = framebuffer_.window.width() *
                         static_cast<size_t>(framebuffer_.window.height()) *
                         static_cast<size_t>(framebuffer_.channels);
+  // Not zeroed: filter_bucket writes every float of every window pixel, so the pages are first
+  // touched (and cleared by the kernel) by the worker threads, bucket by bucket, instead of
+  // serially here (1800 × 1200: ~70 MB, 0.1-0.2 s of the main thread before any bucket).
   framebuffer_.data.reserve(floats);
   advise_huge_pages(framebuffer_.data.data(), floats * sizeof(float));
-  framebuffer_.data.assign(floats, 0.0f);
+  framebuffer_.data.resize(floats);
   const PixelRect& w = framebuffer_.window;
   buckets_x_ = (w.width() + settings_.bucket_width - 1) / settings_.bucket_width;
   buckets_y_ = (w.height() + settings_.bucket_height - 1) / settings_.bucket_height;
@@ -369,6 +371,7 @@ void BucketRenderer::finish_pixel(const BucketHider& hider, int x, int y, const 
     depth = dcount > 0 ? static_cast<float>(dsum / dcount) : FLT_MAX;
   }
   out[sample_layout::depth] = depth;
+  out[sample_layout::depth + 1] = 0.0f;  // the padding (the framebuffer is not zeroed)
 }
 
 void BucketRenderer::filter_bucket(int bucket, const BucketHider& hider, RenderStats& local) {
@@ -398,10 +401,11 @@ void BucketRenderer::filter_bucket(int bucket, const BucketHider& hider, RenderS
       if (empty_is_zero_ && (!any || all_empty(x, y))) {
         // What the filter computes for it: colour, opacity and AOVs +0 (see empty_is_zero_),
         // depth FLT_MAX for every depth filter (min and max of FLT_MAX, and the average of no
-        // depths). The padding float is never written.
+        // depths), padding 0.
         float* out = framebuffer_.pixel(x, y);
         std::fill(out, out + 6, 0.0f);
         out[sample_layout::depth] = FLT_MAX;
+        out[sample_layout::depth + 1] = 0.0f;
         std::fill(out + sample_layout::aovs, out + channels, 0.0f);
         continue;
       }

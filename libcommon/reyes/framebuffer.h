@@ -16,6 +16,7 @@
 #include <string_view>
 #include <vector>
 
+#include "base/default_init.h"
 #include "base/diagnostics.h"
 #include "math/filter.h"
 #include "reyes/grid.h"
@@ -53,11 +54,13 @@ PixelRect crop_rect(int xres, int yres, const std::array<float, 4>& crop);
 int filter_margin(float width);
 
 // The filtered image of the crop region: per pixel the channels of sample_layout (colour,
-// opacity, depth, AOVs), indexed by raster pixel coordinates inside `window`.
+// opacity, depth, padding 0, AOVs), indexed by raster pixel coordinates inside `window`.
+// BucketRenderer allocates `data` without writing it: every float of a bucket's pixels is
+// written when the bucket is filtered, so the frame's page faults are taken by the workers.
 struct Framebuffer {
   PixelRect window;
   int channels = 0;
-  std::vector<float> data;
+  std::vector<float, base::DefaultInitAllocator<float>> data;
 
   size_t offset(int x, int y) const {
     return (static_cast<size_t>(y - window.y0) * static_cast<size_t>(window.width()) +
@@ -143,7 +146,9 @@ class BucketRenderer {
   void hide_bucket(int bucket, const std::vector<const ShadedGrid*>& grids, BucketHider& hider,
                    RenderStats& local) const;
   // Filters the samples of the last hide_bucket(bucket, ...) on `hider` into the bucket's
-  // framebuffer pixels. Distinct buckets may be filtered concurrently.
+  // framebuffer pixels (every float of each, which nothing wrote before: the framebuffer holds
+  // indeterminate values until its bucket is filtered). Distinct buckets may be filtered
+  // concurrently.
   void filter_bucket(int bucket, const BucketHider& hider, RenderStats& local);
   // Adds a worker's counters to stats() (not thread-safe: call after the workers are done).
   void merge_stats(const RenderStats& local);

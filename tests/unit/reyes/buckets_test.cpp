@@ -2,7 +2,10 @@
 // bounded sample memory, finished-bucket callbacks.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <cfloat>
 #include <cstdint>
+#include <cstring>
 #include <set>
 
 #include "reyes/framebuffer.h"
@@ -192,6 +195,66 @@ TEST(Buckets, BadGridIsReported) {
   ASSERT_EQ(sink.messages.size(), 1u);
   EXPECT_NE(sink.messages[0].message.find("Ci"), std::string::npos);
   EXPECT_EQ(r.stats().grids, 0u);
+}
+
+// The framebuffer is allocated without being zeroed: every float of every window pixel
+// (padding included) must be written by its bucket's filter_bucket. Freed heap blocks of the
+// framebuffer's size are filled with a marker first, so that an unwritten float would show as
+// a difference between two markers. Crop window, empty buckets (the gaussian's all-empty
+// shortcut), AOVs (the one-pixel path) and both thread counts.
+TEST(Buckets, UnzeroedFramebufferIsWrittenEverywhere) {
+  for (int aov : {0, 1}) {
+    reyes::RenderSettings s;
+    s.xres = 64;
+    s.yres = 48;
+    s.crop = {0.1f, 0.8f, 0.2f, 0.95f};
+    s.bucket_width = 8;
+    s.bucket_height = 8;
+    std::vector<reyes::ShadedGrid> grids = {rect_grid(10, 12, 30, 25, 2, {0.5f, 0.25f, 1})};
+    if (aov) {
+      s.hider.aovs = {{"diffuse", 3, true}, {"id", 1, false}};
+      reyes::ShadedGrid& g = grids[0];
+      g.aovs = {{"diffuse", 3, std::vector<float>(g.vertex_count() * 3, 0.75f)},
+                {"id", 1, std::vector<float>(g.vertex_count(), 3.0f)}};
+    }
+    std::vector<std::vector<float>> runs;
+    for (float marker : {-7.0f, 12345.0f}) {
+      for (int threads : {1, 2}) {
+        s.threads = threads;
+        const reyes::PixelRect w = reyes::crop_rect(s.xres, s.yres, s.crop);
+        const size_t floats =
+            static_cast<size_t>(w.width()) * static_cast<size_t>(w.height()) * (aov ? 12u : 8u);
+        {
+          std::vector<std::vector<float>> poison;
+          for (int k = 0; k < 4; ++k) poison.emplace_back(floats, marker);
+        }
+        base::CollectingSink sink;
+        base::Diagnostics d(sink);
+        reyes::BucketRenderer r(s);
+        for (const auto& g : grids) r.add_grid(g, d, {});
+        r.render();
+        const reyes::Framebuffer& fb = r.framebuffer();
+        ASSERT_EQ(fb.data.size(), floats);
+        for (int y = w.y0; y < w.y1; ++y) {
+          for (int x = w.x0; x < w.x1; ++x) {
+            ASSERT_EQ(fb.pixel(x, y)[7], 0.0f) << x << "," << y;  // the padding
+            for (int c = 0; c < fb.channels; ++c) ASSERT_NE(fb.pixel(x, y)[c], marker);
+          }
+        }
+        runs.emplace_back(fb.data.begin(), fb.data.end());
+      }
+    }
+    for (size_t k = 1; k < runs.size(); ++k) {
+      ASSERT_EQ(runs[k].size(), runs[0].size());
+      EXPECT_EQ(0, std::memcmp(runs[k].data(), runs[0].data(), runs[0].size() * sizeof(float)))
+          << "aov " << aov << " run " << k;
+    }
+    // Empty pixels far from the rectangle: colour 0, depth FLT_MAX.
+    const reyes::Framebuffer fb = render(s, grids);
+    EXPECT_EQ(fb.pixel(50, 40)[0], 0.0f);
+    EXPECT_EQ(fb.pixel(50, 40)[reyes::sample_layout::depth], FLT_MAX);
+    EXPECT_GT(fb.pixel(20, 18)[2], 0.5f);
+  }
 }
 
 }  // namespace

@@ -149,7 +149,7 @@ Result run_pipeline(const std::vector<Shape>& shapes, int threads, bool occlusio
   Result r;
   r.stats = reyes::run_pipeline(items, renderer, ps, shade, {}, diag,
                                 [&](std::string_view t) { r.printed += t; });
-  r.pixels = renderer.framebuffer().data;
+  r.pixels.assign(renderer.framebuffer().data.begin(), renderer.framebuffer().data.end());
   for (const base::Diagnostic& d : sink.messages) r.messages.push_back(d.message);
   return r;
 }
@@ -178,7 +178,7 @@ Result run_reference(const std::vector<Shape>& shapes, int xres = 64, int yres =
     r.stats.micropolygons += st.micropolygons;
   }
   renderer.render();
-  r.pixels = renderer.framebuffer().data;
+  r.pixels.assign(renderer.framebuffer().data.begin(), renderer.framebuffer().data.end());
   return r;
 }
 
