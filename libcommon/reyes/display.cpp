@@ -512,7 +512,7 @@ size_t write_displays(const Framebuffer& fb, const std::vector<DisplaySpec>& dis
   }
   if (pending.empty()) return 0;
   // About a megabyte of finished floats a strip; finish() gives each pixel exactly as the
-  // whole-frame finish does, and calls the imager once per pixel in row order.
+  // whole-frame finish does.
   const size_t row_floats =
       static_cast<size_t>(window.width()) * static_cast<size_t>(finished_channels);
   const int rows = static_cast<int>(std::max<size_t>(1, (size_t{1} << 18) / row_floats));
@@ -534,6 +534,107 @@ size_t write_displays(const Framebuffer& fb, const std::vector<DisplaySpec>& dis
       ok = write_image_file(d, p.fill->out, images, fail);
       p.fill.reset();  // each image is released once written
     } else {
+      std::string error;
+      ok = write_depth_display(p.depth, d, p.kind == DisplayKind::shadow, images, &error);
+      if (!ok) fail(error);
+      p.depth = image::DepthMap{};
+    }
+    written += ok ? 1 : 0;
+  }
+  return written;
+}
+
+struct DisplayStream::Pending {
+  DisplayKind kind = DisplayKind::file;
+  std::optional<DisplayFill> fill;
+  image::DepthMap depth;
+};
+
+DisplayStream::DisplayStream(const PixelRect& window, std::vector<DisplaySpec> displays,
+                             OutputSettings settings, std::vector<AovChannel> aovs)
+    : displays_(std::move(displays)),
+      settings_(std::move(settings)),
+      aovs_(std::move(aovs)),
+      window_(window) {
+  if (window_.empty() || displays_.empty()) return;
+  // The same choice as write_displays(): stream only where it would finish strip by strip.
+  int aov_floats = 0;
+  for (const AovChannel& a : aovs_) aov_floats += a.size;
+  const int finished_channels = finished_layout::aovs + aov_floats;
+  int total = 0, largest = 0;
+  for (const DisplaySpec& d : displays_) {
+    // Any message write_displays() would give while starting the displays keeps the stream
+    // off, so that messages come where and when they always did.
+    base::CollectingSink sink;
+    base::Diagnostics quiet(sink);
+    bool failed = false;
+    const auto kind =
+        display_kind(d, window_, quiet, [&](const std::string&) { return failed = true; });
+    if (!kind || failed || !sink.messages.empty()) return;
+    int n = 1;
+    if (*kind == DisplayKind::file) {
+      std::string error;
+      const auto ch = display_channels(d.mode, aovs_, &error);
+      if (!ch) return;
+      n = static_cast<int>(ch->size());
+    }
+    total += n;
+    largest = std::max(largest, n);
+  }
+  if (total > finished_channels + largest) return;
+  streaming_ = true;
+}
+
+DisplayStream::~DisplayStream() = default;
+
+void DisplayStream::add(const Framebuffer& fb, const PixelRect& rect) {
+  if (!streaming_) return;
+  // The images are allocated (and zeroed) on the first bucket's worker, not before the render.
+  std::call_once(started_, [&] {
+    std::vector<Pending> pending;
+    for (const DisplaySpec& d : displays_) {
+      base::CollectingSink sink;
+      base::Diagnostics quiet(sink);
+      Pending p;
+      p.kind = *display_kind(d, window_, quiet, [](const std::string&) { return false; });
+      if (p.kind == DisplayKind::file) {
+        std::string error;
+        p.fill = start_display(window_, d, settings_, aovs_, &error);  // checked by the constructor
+      } else {
+        p.depth = start_depth_map(window_, DisplayMatrices{});
+      }
+      pending.push_back(std::move(p));
+    }
+    pending_ = std::move(pending);
+  });
+  const PixelRect r = rect.intersect(window_);
+  if (r.empty()) return;
+  const FinishedImage part = finish(fb, settings_, r);
+  for (Pending& p : pending_) {
+    if (p.fill)
+      fill_display(*p.fill, part, settings_);
+    else
+      fill_depth(p.depth, window_, part);
+  }
+}
+
+size_t DisplayStream::write(const Framebuffer& fb, const DisplayMatrices& matrices,
+                            const image::Backend& images, base::Diagnostics& diagnostics) {
+  if (!streaming_)
+    return write_displays(fb, displays_, settings_, aovs_, matrices, images, diagnostics);
+  if (pending_.empty()) add(fb, PixelRect{});  // no bucket was added: allocate (all pixels 0)
+  size_t written = 0;
+  for (size_t i = 0; i < pending_.size(); ++i) {
+    Pending& p = pending_[i];
+    const DisplaySpec& d = displays_[i];
+    auto fail = [&](const std::string& why) { return display_failure(d, why, diagnostics); };
+    bool ok = false;
+    if (p.fill) {
+      ok = write_image_file(d, p.fill->out, images, fail);
+      p.fill.reset();  // each image is released once written
+    } else {
+      p.depth.world_to_camera = matrices.world_to_camera;
+      p.depth.world_to_screen = matrices.world_to_screen;
       std::string error;
       ok = write_depth_display(p.depth, d, p.kind == DisplayKind::shadow, images, &error);
       if (!ok) fail(error);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -107,5 +108,48 @@ size_t write_displays(const Framebuffer& fb, const std::vector<DisplaySpec>& dis
                       const OutputSettings& settings, const std::vector<AovChannel>& aovs,
                       const DisplayMatrices& matrices, const image::Backend& images,
                       base::Diagnostics& diagnostics);
+
+// The displays of one frame made bucket by bucket while it renders: add() finishes and
+// quantizes a filtered bucket's pixels into every display image (on the worker that filtered
+// it), so that after the last bucket only the files remain to be encoded and written. The
+// files are byte for byte those of write_displays(): every output pixel depends on its own
+// framebuffer pixel, its position and the settings alone (the dither is a function of (x, y)
+// and the seed; the imager is per pixel).
+//
+// It streams only when that changes nothing else: a non-empty window, displays that
+// write_displays() would start without a message (known types and modes, zfile and shadow
+// displays of mode "z"), and images that together hold no more than write_displays() keeps at
+// once. Otherwise streaming() is false, add() does nothing and write() is write_displays().
+// Use: DisplayStream s(window, displays, settings, aovs); during the render
+// s.add(fb, bucket) for every bucket (concurrently for distinct buckets); then
+// s.write(fb, matrices, images, diagnostics).
+class DisplayStream {
+ public:
+  DisplayStream(const PixelRect& window, std::vector<DisplaySpec> displays, OutputSettings settings,
+                std::vector<AovChannel> aovs);
+  ~DisplayStream();
+  DisplayStream(const DisplayStream&) = delete;
+  DisplayStream& operator=(const DisplayStream&) = delete;
+
+  bool streaming() const { return streaming_; }
+  // Finishes the pixels of `rect` (inside the window; fb.window must be the window) into every
+  // display image. The images are allocated by the first call. Safe to call concurrently for
+  // disjoint rectangles; each pixel of the window must be added once before write().
+  void add(const Framebuffer& fb, const PixelRect& rect);
+  // Writes every display in order, reporting failures at their Display request; returns how
+  // many were written. When streaming, fb is not read again (the added pixels are used).
+  size_t write(const Framebuffer& fb, const DisplayMatrices& matrices, const image::Backend& images,
+               base::Diagnostics& diagnostics);
+
+ private:
+  struct Pending;
+  std::vector<DisplaySpec> displays_;
+  OutputSettings settings_;
+  std::vector<AovChannel> aovs_;
+  PixelRect window_;
+  bool streaming_ = false;
+  std::once_flag started_;
+  std::vector<Pending> pending_;
+};
 
 }  // namespace reyes

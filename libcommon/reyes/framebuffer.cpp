@@ -454,6 +454,7 @@ void BucketRenderer::filter_bucket(int bucket, const BucketHider& hider, RenderS
   local.filter_seconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - hidden).count();
   ++local.buckets;
+  if (on_filtered_) on_filtered_(framebuffer_, core);
 }
 
 void BucketRenderer::render(const BucketDone& on_done) {

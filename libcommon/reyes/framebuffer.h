@@ -150,6 +150,10 @@ class BucketRenderer {
   // indeterminate values until its bucket is filtered). Distinct buckets may be filtered
   // concurrently.
   void filter_bucket(int bucket, const BucketHider& hider, RenderStats& local);
+  // Called at the end of every filter_bucket() with the framebuffer and the bucket's pixels, on
+  // the filtering thread and not serialised: concurrently for distinct buckets, so it may read
+  // only the pixels it is given (DisplayStream::add). Set it before rendering.
+  void set_on_filtered(BucketDone on_filtered) { on_filtered_ = std::move(on_filtered); }
   // Adds a worker's counters to stats() (not thread-safe: call after the workers are done).
   void merge_stats(const RenderStats& local);
 
@@ -197,6 +201,7 @@ class BucketRenderer {
   // opacity and AOVs.
   bool empty_is_zero_ = false;
   RenderStats stats_;
+  BucketDone on_filtered_;
 };
 
 }  // namespace reyes

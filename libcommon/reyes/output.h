@@ -85,8 +85,9 @@ struct ImagerPixel {
   float oi[3] = {0, 0, 0};
   float alpha = 0;
 };
-// Called once per output pixel after exposure, from one thread in row order; may change ci, oi
-// and alpha.
+// Called once per output pixel after exposure; may change ci, oi and alpha. Must depend on the
+// pixel alone: displays call it bucket by bucket, from several threads at once, in no fixed
+// order (DisplayStream).
 using Imager = std::function<void(ImagerPixel&)>;
 
 // The standard "background" imager: Ci += (1 − alpha)·background, Oi = 1, alpha = 1.

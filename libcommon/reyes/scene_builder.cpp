@@ -684,6 +684,55 @@ void SceneBuilder::Impl::render_world() {
                     [&](const DisplaySpec& d, const std::string& why) {
                       warn_once("framebuffer", base::ErrorCode::system, d.loc, why);
                     });
+  // The files' settings and displays, known before the render so that the buckets can make
+  // the display pixels as they finish (DisplayStream); their warnings are given after the
+  // frame, where they always came.
+  struct Warning {
+    std::string key;
+    base::ErrorCode code;
+    base::SourceLoc loc;
+    std::string text;
+  };
+  std::vector<Warning> output_warnings;
+  auto warn_after = [&](std::string key, base::ErrorCode code, const base::SourceLoc& loc,
+                        std::string text) {
+    output_warnings.push_back({std::move(key), code, loc, std::move(text)});
+  };
+  OutputSettings os = preview;
+  if (opt.imager) {
+    if (opt.imager->name == "background") {
+      std::array<float, 3> bg{1, 1, 1};
+      const rib::Param* p = opt.imager->find("background");
+      if (!p) p = opt.imager->find("bgcolor");
+      if (p && p->floats.size() >= 3) bg = {p->floats[0], p->floats[1], p->floats[2]};
+      os.imager = background_imager(bg);
+    } else if (opt.imager->name != "null") {
+      warn_after("imager:" + opt.imager->name, base::ErrorCode::unimplement, opt.imager->loc,
+                 "Imager \"" + opt.imager->name +
+                     "\": only the standard \"background\" imager is supported; ignored");
+    }
+  }
+  std::vector<DisplaySpec> specs;
+  for (const state::Display& d : opt.displays) {
+    DisplaySpec spec = DisplaySpec::from_request(d.name, d.type, d.mode);
+    spec.loc = d.loc;
+    // Keyed by the message: a stream of frames repeating one Display hears it once.
+    for (const std::string& problem : apply_display_params(spec, d.params, os))
+      warn_after("display-param:" + problem, base::ErrorCode::unimplement, d.loc, problem);
+    specs.push_back(std::move(spec));
+  }
+  if (!overrides.output.empty() && !specs.empty()) {
+    if (specs.size() > 1)
+      warn_after("output", base::ErrorCode::consistency, world_loc,
+                 "-o renames only the first of " + std::to_string(specs.size()) + " displays");
+    specs.front().name = overrides.output;
+  }
+  DisplayStream files(renderer.window(), specs, os, rs.hider.aovs);
+  if (files.streaming()) {
+    renderer.set_on_filtered(
+        [&files](const Framebuffer& fb, const PixelRect& r) { files.add(fb, r); });
+  }
+
   const BucketDone live_done = live.callback();
   BucketDone on_done;
   Progress progress(overrides.progress, renderer.bucket_count());
@@ -720,40 +769,11 @@ void SceneBuilder::Impl::render_world() {
   stats.shading_globals_skipped = globals_skipped.load();
 
   const auto out_start = Clock::now();
-  OutputSettings os = preview;
-  if (opt.imager) {
-    if (opt.imager->name == "background") {
-      std::array<float, 3> bg{1, 1, 1};
-      const rib::Param* p = opt.imager->find("background");
-      if (!p) p = opt.imager->find("bgcolor");
-      if (p && p->floats.size() >= 3) bg = {p->floats[0], p->floats[1], p->floats[2]};
-      os.imager = background_imager(bg);
-    } else if (opt.imager->name != "null") {
-      warn_once("imager:" + opt.imager->name, base::ErrorCode::unimplement, opt.imager->loc,
-                "Imager \"" + opt.imager->name +
-                    "\": only the standard \"background\" imager is supported; ignored");
-    }
-  }
-  std::vector<DisplaySpec> specs;
-  for (const state::Display& d : opt.displays) {
-    DisplaySpec spec = DisplaySpec::from_request(d.name, d.type, d.mode);
-    spec.loc = d.loc;
-    // Keyed by the message: a stream of frames repeating one Display hears it once.
-    for (const std::string& problem : apply_display_params(spec, d.params, os))
-      warn_once("display-param:" + problem, base::ErrorCode::unimplement, d.loc, problem);
-    specs.push_back(std::move(spec));
-  }
-  if (!overrides.output.empty() && !specs.empty()) {
-    if (specs.size() > 1)
-      warn_once("output", base::ErrorCode::consistency, world_loc,
-                "-o renames only the first of " + std::to_string(specs.size()) + " displays");
-    specs.front().name = overrides.output;
-  }
+  for (const Warning& w : output_warnings) warn_once(w.key, w.code, w.loc, w.text);
   DisplayMatrices matrices;
   matrices.world_to_camera = to_array(cam.world_to_camera);
   matrices.world_to_screen = to_array(cam.world_to_camera * cam.camera_to_screen);
-  stats.displays_written =
-      write_displays(renderer.framebuffer(), specs, os, rs.hider.aovs, matrices, images, diag);
+  stats.displays_written = files.write(renderer.framebuffer(), matrices, images, diag);
   live.finish(renderer.framebuffer(), os);  // framebuffer displays: the final frame, then end
   stats.seconds_output = seconds_since(out_start);
   frames.push_back(stats);

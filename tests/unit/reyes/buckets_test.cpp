@@ -257,4 +257,29 @@ TEST(Buckets, UnzeroedFramebufferIsWrittenEverywhere) {
   }
 }
 
+// set_on_filtered: called once per bucket, unserialised, with pixels that are already final.
+TEST(Buckets, OnFilteredSeesFinalPixelsOfEveryBucket) {
+  auto s = busy_settings(30);
+  s.threads = 2;
+  s.bucket_width = 7;
+  s.bucket_height = 4;
+  base::CollectingSink sink;
+  base::Diagnostics d(sink);
+  reyes::BucketRenderer r(s);
+  for (auto& g : busy_scene(30)) r.add_grid(g, d, {});
+  std::vector<float> seen(30 * 30 * 8, -1.0f);
+  std::atomic<int> calls{0};
+  r.set_on_filtered([&](const reyes::Framebuffer& fb, const reyes::PixelRect& rect) {
+    ++calls;
+    for (int y = rect.y0; y < rect.y1; ++y) {
+      for (int x = rect.x0; x < rect.x1; ++x) {
+        std::memcpy(&seen[static_cast<size_t>(y * 30 + x) * 8], fb.pixel(x, y), 8 * sizeof(float));
+      }
+    }
+  });
+  r.render();
+  EXPECT_EQ(calls.load(), 5 * 8);
+  EXPECT_EQ(0, std::memcmp(seen.data(), r.framebuffer().data.data(), seen.size() * sizeof(float)));
+}
+
 }  // namespace

@@ -6,10 +6,13 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include "base/diagnostics.h"
 #include "image/image.h"
@@ -204,6 +207,102 @@ TEST_F(DisplayParams, StripsGiveTheWholeFrameResult) {
   const std::string zfile_b((std::istreambuf_iterator<char>(zb)), std::istreambuf_iterator<char>());
   EXPECT_GT(zfile_a.size(), 300u * 400u * 4u);
   EXPECT_TRUE(zfile_a == zfile_b);
+}
+
+// DisplayStream: the pixels added rectangle by rectangle (32 × 32 blocks, in reverse order and
+// from two threads at once, as buckets finish) give the very files write_displays() writes from
+// the whole framebuffer: dither, background imager, an AOV-free zfile and the strip path alike.
+TEST_F(DisplayParams, StreamedBucketsGiveTheSameFiles) {
+  auto s = reyes_test::exact_settings(150, 100);
+  s.crop = {0.1f, 0.9f, 0.05f, 1.0f};  // a crop window: the stream's window is not the frame
+  const std::vector<reyes::AovChannel> aovs = {{"diffuse", 3, true}};
+  s.hider.aovs = aovs;
+  std::vector<reyes::ShadedGrid> grids = {
+      reyes_test::rect_grid(-2, -2, 152, 60, 5, {0.2f, 0.4f, 0.6f}),
+      reyes_test::rect_grid(40, 30, 130, 99, 3, {0.3f, 0.7f, 0.1f}, 0.5f),
+  };
+  for (size_t k = 0; k < grids.size(); ++k) {
+    const float v = 0.25f + 0.5f * static_cast<float>(k);
+    grids[k].aovs = {{"diffuse", 3, std::vector<float>(grids[k].vertex_count() * 3, v)}};
+  }
+  const reyes::Framebuffer fb = reyes_test::render(s, grids);
+  reyes::OutputSettings out;  // default dither 0.5
+  out.imager = reyes::background_imager({0.1f, 0.1f, 0.1f});
+  out.seed = 7;
+  base::CollectingSink sink;
+  base::Diagnostics diag(sink);
+  const reyes::DisplayMatrices matrices;
+  std::vector<reyes::DisplaySpec> displays = {
+      reyes::DisplaySpec::from_request(path("stream.tif"), "file", "rgba"),
+      reyes::DisplaySpec::from_request(path("stream.exr"), "file", "rgbaz"),
+      reyes::DisplaySpec::from_request(path("stream.z"), "zfile", "z"),
+      reyes::DisplaySpec::from_request(path("stream.aov.exr"), "file", "diffuse")};
+  reyes::DisplayStream stream(fb.window, displays, out, aovs);
+  ASSERT_TRUE(stream.streaming());
+  std::vector<reyes::PixelRect> blocks;
+  for (int y = fb.window.y0; y < fb.window.y1; y += 32)
+    for (int x = fb.window.x0; x < fb.window.x1; x += 32)
+      blocks.push_back({x, y, std::min(fb.window.x1, x + 32), std::min(fb.window.y1, y + 32)});
+  ASSERT_GT(blocks.size(), 6u);
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t i = next++; i < blocks.size(); i = next++)
+      stream.add(fb, blocks[blocks.size() - 1 - i]);
+  };
+  std::thread other(work);
+  work();
+  other.join();
+  ASSERT_EQ(stream.write(fb, matrices, image::direct_backend(), diag), 4u);
+  for (auto& d : displays) d.name = path("whole" + d.name.substr(d.name.find('.')));
+  ASSERT_EQ(reyes::write_displays(fb, displays, out, aovs, matrices, image::direct_backend(), diag),
+            4u);
+  EXPECT_TRUE(sink.messages.empty());
+  auto bytes = [&](const std::string& name) {
+    std::ifstream in(path(name), std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  for (const char* ext : {".tif", ".exr", ".z", ".aov.exr"}) {
+    const std::string a = bytes(std::string("stream") + ext);
+    EXPECT_GT(a.size(), 1000u) << ext;
+    EXPECT_TRUE(a == bytes(std::string("whole") + ext)) << ext;
+  }
+}
+
+// Where write_displays() would say something while starting the displays (a zfile of another
+// mode than "z", an unknown type or mode) or keep the frame whole (channels repeated), the
+// stream stays off and write() is write_displays(), messages included.
+TEST_F(DisplayParams, StreamStaysOffWhereWriteDisplaysWouldSpeak) {
+  const reyes::PixelRect window{0, 0, 8, 8};
+  const reyes::OutputSettings out;
+  auto d = [&](const char* name, const char* type, const char* mode) {
+    return reyes::DisplaySpec::from_request(path(name), type, mode);
+  };
+  EXPECT_TRUE(reyes::DisplayStream(window, {d("a.tif", "file", "rgba")}, out, {}).streaming());
+  EXPECT_TRUE(reyes::DisplayStream(window, {d("a.z", "zfile", "z")}, out, {}).streaming());
+  EXPECT_FALSE(reyes::DisplayStream(window, {d("a.z", "zfile", "rgba")}, out, {}).streaming());
+  EXPECT_FALSE(reyes::DisplayStream(window, {d("a.tif", "nosuch", "rgba")}, out, {}).streaming());
+  EXPECT_FALSE(reyes::DisplayStream(window, {d("a.tif", "file", "nosuch")}, out, {}).streaming());
+  EXPECT_FALSE(
+      reyes::DisplayStream(reyes::PixelRect{}, {d("a.tif", "file", "rgba")}, out, {}).streaming());
+  // Three rgbaz displays (15 channels) outweigh the finished frame (8) plus the largest (5).
+  EXPECT_FALSE(reyes::DisplayStream(window,
+                                    {d("a.exr", "file", "rgbaz"), d("b.exr", "file", "rgbaz"),
+                                     d("c.exr", "file", "rgbaz")},
+                                    out, {})
+                   .streaming());
+  // Off, add() does nothing and write() reports as write_displays() does.
+  reyes::DisplayStream off(window, {d("a.tif", "nosuch", "rgba")}, out, {});
+  reyes::Framebuffer fb;
+  fb.window = window;
+  fb.channels = reyes::sample_layout::aovs;
+  fb.data.assign(64 * 8, 0.0f);
+  off.add(fb, window);
+  base::CollectingSink sink;
+  base::Diagnostics diag(sink);
+  EXPECT_EQ(off.write(fb, {}, image::direct_backend(), diag), 0u);
+  ASSERT_EQ(sink.messages.size(), 1u);
+  EXPECT_NE(sink.messages[0].message.find("display type 'nosuch' is not supported"),
+            std::string::npos);
 }
 
 }  // namespace
