@@ -33,7 +33,8 @@ ModuleBackend::Loaded ModuleBackend::load(const std::string& path) {
     return result;
   }
   // RTLD_LOCAL: OpenImageIO's symbols serve this module only. RTLD_NOW: a broken installation
-  // shows here, not at the first call.
+  // shows here, not at the first call. RTLD_LAZY would save little: 174 of the 259 libraries
+  // are linked BIND_NOW and ignore it (168 k relocations against 154 k, ~20 of ~230 ms CPU).
   void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {
     const char* why = dlerror();

@@ -61,7 +61,9 @@ struct FrameStats {
   double seconds_hide = 0;
   double seconds_occlusion = 0;
   double seconds_render = 0;
-  double seconds_output = 0;  // exposure, quantize, write
+  // After the pipeline: encoding and writing the files, plus exposure and quantize when the
+  // displays were not made bucket by bucket during the render (DisplayStream).
+  double seconds_output = 0;
   size_t displays_written = 0;
 };
 
