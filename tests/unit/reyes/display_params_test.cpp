@@ -261,11 +261,18 @@ TEST_F(DisplayParams, StreamedBucketsGiveTheSameFiles) {
     std::ifstream in(path(name), std::ios::binary);
     return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   };
-  for (const char* ext : {".tif", ".exr", ".z", ".aov.exr"}) {
-    const std::string a = bytes(std::string("stream") + ext);
-    EXPECT_GT(a.size(), 1000u) << ext;
-    EXPECT_TRUE(a == bytes(std::string("whole") + ext)) << ext;
+  // The image files by their stored values (their bytes include the time of writing).
+  for (const char* ext : {".tif", ".exr", ".aov.exr"}) {
+    const image::Image a = image::read(path(std::string("stream") + ext));
+    const image::Image b = image::read(path(std::string("whole") + ext));
+    EXPECT_EQ(a.width, 120) << ext;
+    EXPECT_EQ(a.height, 95) << ext;
+    EXPECT_EQ(a.channel_names, b.channel_names) << ext;
+    EXPECT_TRUE(a.pixels == b.pixels) << ext;
   }
+  const std::string za = bytes("stream.z");
+  EXPECT_GT(za.size(), 120u * 95u * 4u);
+  EXPECT_TRUE(za == bytes("whole.z"));
 }
 
 // Where write_displays() would say something while starting the displays (a zfile of another
