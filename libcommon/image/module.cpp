@@ -14,7 +14,11 @@ ModuleBackend::ModuleBackend(std::string path)
 ModuleBackend::~ModuleBackend() {
   // The future of std::async joins its thread when the last copy goes; waiting here makes that
   // explicit.
-  if (loaded_.valid()) loaded_.wait();
+  if (!loaded_.valid()) return;
+  loaded_.wait();
+  // The pools' threads end here, while the program is still in main, not during exit.
+  const Loaded& l = loaded_.get();
+  if (l.backend && l.shutdown) l.shutdown(used_.load() ? 1 : 0);
 }
 
 ModuleBackend::Loaded ModuleBackend::load(const std::string& path) {
@@ -29,7 +33,8 @@ ModuleBackend::Loaded ModuleBackend::load(const std::string& path) {
     return result;
   }
   // RTLD_LOCAL: OpenImageIO's symbols serve this module only. RTLD_NOW: a broken installation
-  // shows here, not at the first call.
+  // shows here, not at the first call. RTLD_LAZY would save little: 174 of the 259 libraries
+  // are linked BIND_NOW and ignore it (168 k relocations against 154 k, ~20 of ~230 ms CPU).
   void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {
     const char* why = dlerror();
@@ -42,13 +47,22 @@ ModuleBackend::Loaded ModuleBackend::load(const std::string& path) {
     result.error = "not a ribkit_image module (no ribkit_image_backend)";
     return result;
   }
+  using Shutdown = void (*)(int);
+  auto shutdown = reinterpret_cast<Shutdown>(dlsym(handle, "ribkit_image_shutdown"));
   result.backend = entry(kBackendAbi);
-  if (!result.backend) result.error = "built from other ribkit sources (another kBackendAbi)";
+  // A module without the shutdown entry predates kBackendAbi 2 and refuses it above anyway.
+  if (!result.backend || !shutdown) {
+    result.backend = nullptr;
+    result.error = "built from other ribkit sources (another kBackendAbi)";
+    return result;
+  }
+  result.shutdown = shutdown;
   return result;
 }
 
 const Backend& ModuleBackend::loaded() const {
   const Loaded& l = loaded_.get();
+  used_.store(true);
   if (!l.backend) throw ImageError("image: cannot load " + path_ + ": " + l.error);
   return *l.backend;
 }
