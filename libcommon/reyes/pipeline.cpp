@@ -220,10 +220,14 @@ class Run {
       open_next();
     }
     const int workers = std::max(1, settings_.threads);
-    std::vector<std::thread> pool;
-    for (int t = 1; t < workers; ++t) pool.emplace_back([this] { work(); });
-    work();
-    for (std::thread& t : pool) t.join();
+    if (settings_.workers && settings_.workers->helpers() >= workers - 1) {
+      settings_.workers->run(workers, [this] { work(); });
+    } else {
+      std::vector<std::thread> pool;
+      for (int t = 1; t < workers; ++t) pool.emplace_back([this] { work(); });
+      work();
+      for (std::thread& t : pool) t.join();
+    }
     if (failure_) std::rethrow_exception(failure_);
 
     std::sort(outputs_.begin(), outputs_.end(), [](const Output& a, const Output& b) {

@@ -27,6 +27,7 @@
 #include <Imath/ImathMatrix.h>
 
 #include "base/diagnostics.h"
+#include "base/worker_threads.h"
 #include "geom/geometry.h"
 #include "reyes/framebuffer.h"
 #include "reyes/grid.h"
@@ -44,6 +45,9 @@ struct PipelineSettings {
   int threads = 1;                // worker threads (values < 1 mean 1)
   uint64_t seed = 0;              // the frame's seed, mixed into every grid's shading seed
   bool occlusion_culling = true;  // only valid when a fully opaque fragment defines depth
+  // Threads started in advance (base/worker_threads.h); null, or too few helpers for
+  // `threads`, starts the frame's own threads instead.
+  base::WorkerThreads* workers = nullptr;
 };
 
 // What the pipeline did (counts are the same for any thread count).

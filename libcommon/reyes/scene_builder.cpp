@@ -660,6 +660,7 @@ void SceneBuilder::Impl::render_world() {
 
   PipelineSettings ps;
   ps.threads = rs.threads;
+  ps.workers = overrides.workers;
   ps.seed = static_cast<uint64_t>(stats.frame) << 32;
   // The occlusion test reads the depth of the nearest fragment reaching zthreshold: only a
   // fully opaque one hides everything behind it.

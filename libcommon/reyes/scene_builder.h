@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "base/diagnostics.h"
+#include "base/worker_threads.h"
 #include "image/backend.h"
 #include "reyes/progress.h"
 #include "rib/handler.h"
@@ -32,6 +33,9 @@ struct RenderOverrides {
   state::SearchPaths defaults;                    // what `@` means in each search path
   std::function<void(std::string_view)> print;    // shaders' printf output
   ProgressCallback progress;                      // buckets done (render --progress)
+  // Helper threads the caller started (null: each frame starts its own); they must outlive
+  // the render. See base/worker_threads.h for why render starts them first.
+  base::WorkerThreads* workers = nullptr;
 };
 
 // What one frame cost and skipped (render --stats).

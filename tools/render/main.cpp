@@ -4,15 +4,18 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "app/cli.h"
 #include "base/diagnostics.h"
+#include "base/worker_threads.h"
 #include "image/module.h"
 #include "reyes/progress.h"
 #include "reyes/render_stream.h"
@@ -129,6 +132,10 @@ int main(int argc, char** argv) {
       }
       return all && !diag.has_errors() ? app::kOk : app::kDataError;
     }
+    // The render's helper threads start before the load below: while dlopen runs, creating a
+    // thread waits for it (base/worker_threads.h).
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    base::WorkerThreads workers((threads > 0 ? threads : cores) - 1);
     // OpenImageIO and its ~260 libraries load on a thread of their own from here on, while the
     // scene is parsed and rendered; the first image write, map lookup or MakeTexture waits for
     // them (image/module.h). --help and the shader-only modes above never load them.
@@ -172,6 +179,7 @@ int main(int argc, char** argv) {
     }
     reyes::RenderOverrides o;
     o.threads = threads;
+    o.workers = &workers;
     if (!crop.empty()) o.crop = std::array<float, 4>{crop[0], crop[1], crop[2], crop[3]};
     if (!resolution.empty()) {
       int w = 0, h = 0;
