@@ -1,10 +1,9 @@
 // The geometric builtins of shading.md 2.2 (transforms and depth are in transforms.cpp; area
 // and calculatenormal, which read the grid, in derivatives.cpp).
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 #include <limits>
 
+#include "math/bit_select.h"
 #include "shading/builtins/families.h"
 #include "shading/builtins/kernel_util.h"
 
@@ -49,16 +48,7 @@ V3f normalized(const V3f& v) {
   return l > 0 ? v / l : V3f(0, 0, 0);
 }
 
-// `keep` ? x : +0, with the division that made x done at every point: as a branch (the compiler
-// may not divide where the source does not, for the floating-point flags) the loop around it
-// does not vectorize.
-inline float or_zero(bool keep, float x) {
-  uint32_t bits;
-  std::memcpy(&bits, &x, sizeof bits);
-  bits &= 0u - static_cast<uint32_t>(keep);
-  std::memcpy(&x, &bits, sizeof bits);
-  return x;
-}
+using math::or_zero;
 
 // Every point runs and both operands are varying triples of their own storage.
 bool flat_triples(const CallContext& ctx, const Value& out, const Value& in) {

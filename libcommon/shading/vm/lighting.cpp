@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "math/bit_select.h"
 #include "shading/vm/machine.h"
 
 namespace shading::vm {
@@ -108,27 +109,8 @@ void add_light(const builtins::CallContext& ctx, const builtins::Value& result,
   }
 }
 
-// `keep` ? x : +0, with the division that made x done at every point: as a branch (the compiler
-// may not divide where the source does not, for the floating-point flags) the loops around it do
-// not vectorize.
-inline float or_zero(bool keep, float x) {
-  uint32_t bits;
-  std::memcpy(&bits, &x, sizeof bits);
-  bits &= 0u - static_cast<uint32_t>(keep);
-  std::memcpy(&x, &bits, sizeof bits);
-  return x;
-}
-
-// `take` ? x : y by bits, for the same reason.
-inline float pick(bool take, float x, float y) {
-  uint32_t a, b;
-  std::memcpy(&a, &x, sizeof a);
-  std::memcpy(&b, &y, sizeof b);
-  const uint32_t m = 0u - static_cast<uint32_t>(take);
-  a = (a & m) | (b & ~m);
-  std::memcpy(&x, &a, sizeof a);
-  return x;
-}
+using math::or_zero;
+using math::pick;
 
 // add_light<kSpecular> for a uniform exponent, in two passes: the cosines and lobe bases of every
 // point first, without branches (the compiler vectorizes it; the same operations in the same
