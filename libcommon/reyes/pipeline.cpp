@@ -141,9 +141,9 @@ void describe(GridRec& rec) {
   rec.micropolygons = static_cast<double>(std::max(0, g.usize - 1)) * std::max(0, g.vsize - 1);
 }
 
-// Fills a piece's span, nearest z and work estimate from its bound.
-void locate(Piece& p, const geom::DiceContext& ctx, const BucketRenderer& renderer) {
-  const Imath::Box3f bound = p.prim->bound();
+// Fills a piece's span, nearest z and work estimate from its bound (p.prim->bound()).
+void locate(Piece& p, const Imath::Box3f& bound, const geom::DiceContext& ctx,
+            const BucketRenderer& renderer) {
   double area = 0;
   p.span = span_and_area(bound, ctx, renderer, &area);
   p.zmin = bound.min.z;
@@ -211,7 +211,7 @@ class Run {
       Piece p;
       p.prim = items_[i].primitive;
       p.item = static_cast<uint32_t>(i);
-      locate(p, items_[i].dice, renderer_);
+      locate(p, p.prim->bound(), items_[i].dice, renderer_);
       const int first = p.span ? next_bucket_in(*p.span, buckets_x_, 0) : 0;
       buckets_[static_cast<size_t>(std::max(0, first))].queue.push_back(std::move(p));
     }
@@ -512,7 +512,7 @@ class Run {
         c.item = p.item;
         c.path = p.path;
         c.path.push_back(static_cast<uint32_t>(k));
-        locate(c, item.dice, renderer_);
+        locate(c, plan->leaves[k].bound, item.dice, renderer_);  // the plan's bound() of it
         c.forwarded = p.forwarded;
         const int next = c.span ? next_bucket_in(*c.span, buckets_x_, f) : f;
         if (next == f) {
