@@ -36,15 +36,9 @@ bool every_micropolygon_faces_away(const float* xy, size_t stride, int usize, in
   for (size_t j = 0; j + 1 < static_cast<size_t>(vsize); ++j) {
     for (size_t i = 0; i + 1 < nu; ++i) {
       const size_t vid[4] = {j * nu + i, j * nu + i + 1, (j + 1) * nu + i + 1, (j + 1) * nu + i};
-      // The same float operations, in the same order, as BucketHider::add_grid's test.
-      float area = 0;
-      for (int k = 0; k < 4; ++k) {
-        const float* a = xy + stride * vid[k];
-        const float* b = xy + stride * vid[(k + 1) % 4];
-        area += a[0] * b[1] - b[0] * a[1];
-      }
-      const bool culled = cull == FaceCull::negative_area ? area < 0 : area > 0;
-      if (!culled) return false;
+      const float area = quad_shoelace(xy + stride * vid[0], xy + stride * vid[1],
+                                       xy + stride * vid[2], xy + stride * vid[3]);
+      if (!faces_away(cull, area)) return false;
     }
   }
   return true;

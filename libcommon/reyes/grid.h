@@ -50,6 +50,26 @@ struct ShadedGrid {
   std::string check() const;
 };
 
+// Twice the signed raster area of the quad a, b, c, d (each x then y): the shoelace sum in the
+// one order of operations that the hider and every_micropolygon_faces_away both use, so that
+// they agree bit for bit.
+inline float quad_shoelace(const float* a, const float* b, const float* c, const float* d) {
+  const float* const q[4] = {a, b, c, d};
+  float area = 0;
+  for (int k = 0; k < 4; ++k) {
+    const float* s = q[k];
+    const float* t = q[(k + 1) % 4];
+    area += s[0] * t[1] - t[0] * s[1];
+  }
+  return area;
+}
+
+// Whether `cull` drops a micropolygon whose quad_shoelace is `area` (zero and NaN never are).
+inline bool faces_away(FaceCull cull, float area) {
+  return (cull == FaceCull::negative_area && area < 0) ||
+         (cull == FaceCull::positive_area && area > 0);
+}
+
 // True when the hider's facing test (FaceCull) drops every micropolygon of a usize × vsize grid
 // whose raster x, y are xy[stride * v], xy[stride * v + 1] for vertex v: each quad's shoelace sum
 // is formed in the hider's order (so the answer is exact, not a tolerance) and has the culled

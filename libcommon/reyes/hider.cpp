@@ -603,14 +603,11 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
       const f8 hi = hi2 < hi4 ? hi4 : hi2;
       const float minx = lo[0], maxx = hi[0], miny = lo[4], maxy = hi[4];
       if (grid.cull != FaceCull::none) {
-        float area = 0;
-        for (int k = 0; k < 4; ++k) {
-          const Vec2& a = p[k];
-          const Vec2& b = p[(k + 1) % 4];
-          area += a.x * b.y - b.x * a.y;
-        }
-        if ((grid.cull == FaceCull::negative_area && area < 0) ||
-            (grid.cull == FaceCull::positive_area && area > 0)) {
+        // The same sum as every_micropolygon_faces_away's (reyes/grid.h).
+        const float area = quad_shoelace(
+            gp + static_cast<size_t>(vid[0]) * 3, gp + static_cast<size_t>(vid[1]) * 3,
+            gp + static_cast<size_t>(vid[2]) * 3, gp + static_cast<size_t>(vid[3]) * 3);
+        if (faces_away(grid.cull, area)) {
           ++stats_.culled;
           continue;
         }
