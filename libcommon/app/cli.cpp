@@ -2,11 +2,7 @@
 
 #include <malloc.h>
 
-#include <cstdlib>
-#include <fstream>
 #include <iostream>
-#include <string>
-#include <thread>
 
 #include "base/stream.h"
 
@@ -44,29 +40,6 @@ int run(CLI::App& cli, int argc, char** argv, const std::function<int()>& body) 
     std::cerr << cli.get_name() << ": " << e.what() << '\n';
   }
   return kDataError;
-}
-
-namespace {
-
-// The process's thread count, or 1 when /proc/self/status cannot be read.
-int thread_count() {
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line)) {
-    if (line.rfind("Threads:", 0) == 0) return std::atoi(line.c_str() + 8);
-  }
-  return 1;
-}
-
-}  // namespace
-
-bool await_other_threads(std::chrono::milliseconds limit) {
-  const auto until = std::chrono::steady_clock::now() + limit;
-  while (thread_count() > 1) {
-    if (std::chrono::steady_clock::now() >= until) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  return true;
 }
 
 }  // namespace app

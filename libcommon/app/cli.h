@@ -2,7 +2,6 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
-#include <chrono>
 #include <functional>
 #include <string>
 
@@ -20,12 +19,5 @@ void tune_allocator();
 // A base::StreamError or other exception escaping `body` is printed as "tool: message" and gives
 // exit 1, so no tool ends with an uncaught exception.
 int run(CLI::App& cli, int argc, char** argv, const std::function<int()>& body);
-
-// Waits, at most `limit`, until the calling thread is the process's only one (the "Threads:" of
-// /proc/self/status). Library thread pools that were told to stop (render's
-// ribkit_image_shutdown) may still be on their way out; exiting meanwhile tears them down
-// mid-exit, which LeakSanitizer's exit-time check does not survive. Returns whether they were
-// gone in time (true at once where /proc cannot be read).
-bool await_other_threads(std::chrono::milliseconds limit);
 
 }  // namespace app

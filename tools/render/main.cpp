@@ -108,7 +108,7 @@ int main(int argc, char** argv) {
                "terminal");
   cli.add_option("files", files, "shader sources, or RIB scenes");
 
-  const int status = app::run(cli, argc, argv, [&]() -> int {
+  return app::run(cli, argc, argv, [&]() -> int {
     base::StreamSink sink(std::cerr);
     base::Diagnostics diag(sink);
     shading::front::CompileOptions copt;
@@ -225,7 +225,4 @@ int main(int argc, char** argv) {
     }
     return diag.has_errors() ? app::kDataError : app::kOk;
   });
-  // The module's pools were stopped by ~ModuleBackend; let their threads finish leaving.
-  app::await_other_threads(std::chrono::milliseconds(200));
-  return status;
 }
