@@ -456,6 +456,56 @@ bool write_display(const FinishedImage& img, const DisplaySpec& spec,
   return write_image_file(spec, *di, images, fail);
 }
 
+namespace {
+
+// A display being made: its image (file displays) or depth map (zfile, shadow) and the
+// DisplaySpec it is for. write_displays() fills them strip by strip, DisplayStream bucket by
+// bucket; both then write them with write_pending().
+struct PendingDisplay {
+  const DisplaySpec* spec = nullptr;
+  DisplayKind kind = DisplayKind::file;
+  std::optional<DisplayFill> fill;
+  image::DepthMap depth;
+};
+
+// Adds the finished pixels of `part` to every pending display of `window`.
+void fill_pending(std::vector<PendingDisplay>& pending, const FinishedImage& part,
+                  const PixelRect& window, const OutputSettings& settings) {
+  for (PendingDisplay& p : pending) {
+    if (p.fill)
+      fill_display(*p.fill, part, settings);
+    else
+      fill_depth(p.depth, window, part);
+  }
+}
+
+// Writes every pending display (depth maps with `matrices`), releasing each once written;
+// failures are reported. How many were written.
+size_t write_pending(std::vector<PendingDisplay>& pending, const DisplayMatrices& matrices,
+                     const image::Backend& images, base::Diagnostics& diagnostics) {
+  size_t written = 0;
+  for (PendingDisplay& p : pending) {
+    const DisplaySpec& d = *p.spec;
+    auto fail = [&](const std::string& why) { return display_failure(d, why, diagnostics); };
+    bool ok = false;
+    if (p.fill) {
+      ok = write_image_file(d, p.fill->out, images, fail);
+      p.fill.reset();
+    } else {
+      p.depth.world_to_camera = matrices.world_to_camera;
+      p.depth.world_to_screen = matrices.world_to_screen;
+      std::string error;
+      ok = write_depth_display(p.depth, d, p.kind == DisplayKind::shadow, images, &error);
+      if (!ok) fail(error);
+      p.depth = image::DepthMap{};
+    }
+    written += ok ? 1 : 0;
+  }
+  return written;
+}
+
+}  // namespace
+
 size_t write_displays(const Framebuffer& fb, const std::vector<DisplaySpec>& displays,
                       const OutputSettings& settings, const std::vector<AovChannel>& aovs,
                       const DisplayMatrices& matrices, const image::Backend& images,
@@ -484,18 +534,12 @@ size_t write_displays(const Framebuffer& fb, const std::vector<DisplaySpec>& dis
     }
     return written;
   }
-  struct Pending {
-    const DisplaySpec* spec = nullptr;
-    DisplayKind kind = DisplayKind::file;
-    std::optional<DisplayFill> fill;
-    image::DepthMap depth;
-  };
-  std::vector<Pending> pending;
+  std::vector<PendingDisplay> pending;
   for (const DisplaySpec& d : displays) {
     auto fail = [&](const std::string& why) { return display_failure(d, why, diagnostics); };
     const auto kind = display_kind(d, window, diagnostics, fail);
     if (!kind) continue;
-    Pending p;
+    PendingDisplay p;
     p.spec = &d;
     p.kind = *kind;
     if (*kind == DisplayKind::file) {
@@ -519,35 +563,14 @@ size_t write_displays(const Framebuffer& fb, const std::vector<DisplaySpec>& dis
   for (int y = window.y0; y < window.y1; y += rows) {
     const PixelRect strip{window.x0, y, window.x1, std::min(window.y1, y + rows)};
     const FinishedImage part = finish(fb, settings, strip);
-    for (Pending& p : pending) {
-      if (p.fill)
-        fill_display(*p.fill, part, settings);
-      else
-        fill_depth(p.depth, window, part);
-    }
+    fill_pending(pending, part, window, settings);
   }
-  for (Pending& p : pending) {
-    const DisplaySpec& d = *p.spec;
-    auto fail = [&](const std::string& why) { return display_failure(d, why, diagnostics); };
-    bool ok = false;
-    if (p.fill) {
-      ok = write_image_file(d, p.fill->out, images, fail);
-      p.fill.reset();  // each image is released once written
-    } else {
-      std::string error;
-      ok = write_depth_display(p.depth, d, p.kind == DisplayKind::shadow, images, &error);
-      if (!ok) fail(error);
-      p.depth = image::DepthMap{};
-    }
-    written += ok ? 1 : 0;
-  }
+  written += write_pending(pending, matrices, images, diagnostics);
   return written;
 }
 
 struct DisplayStream::Pending {
-  DisplayKind kind = DisplayKind::file;
-  std::optional<DisplayFill> fill;
-  image::DepthMap depth;
+  std::vector<PendingDisplay> displays;  // one for each of displays_, in order
 };
 
 DisplayStream::DisplayStream(const PixelRect& window, std::vector<DisplaySpec> displays,
@@ -591,11 +614,12 @@ void DisplayStream::add(const Framebuffer& fb, const PixelRect& rect) {
   if (!streaming_) return;
   // The images are allocated (and zeroed) on the first bucket's worker, not before the render.
   std::call_once(started_, [&] {
-    std::vector<Pending> pending;
+    auto pending = std::make_unique<Pending>();
     for (const DisplaySpec& d : displays_) {
       base::CollectingSink sink;
       base::Diagnostics quiet(sink);
-      Pending p;
+      PendingDisplay p;
+      p.spec = &d;
       p.kind = *display_kind(d, window_, quiet, [](const std::string&) { return false; });
       if (p.kind == DisplayKind::file) {
         std::string error;
@@ -603,46 +627,22 @@ void DisplayStream::add(const Framebuffer& fb, const PixelRect& rect) {
       } else {
         p.depth = start_depth_map(window_, DisplayMatrices{});
       }
-      pending.push_back(std::move(p));
+      pending->displays.push_back(std::move(p));
     }
     pending_ = std::move(pending);
   });
   const PixelRect r = rect.intersect(window_);
   if (r.empty()) return;
   const FinishedImage part = finish(fb, settings_, r);
-  for (Pending& p : pending_) {
-    if (p.fill)
-      fill_display(*p.fill, part, settings_);
-    else
-      fill_depth(p.depth, window_, part);
-  }
+  fill_pending(pending_->displays, part, window_, settings_);
 }
 
 size_t DisplayStream::write(const Framebuffer& fb, const DisplayMatrices& matrices,
                             const image::Backend& images, base::Diagnostics& diagnostics) {
   if (!streaming_)
     return write_displays(fb, displays_, settings_, aovs_, matrices, images, diagnostics);
-  if (pending_.empty()) add(fb, PixelRect{});  // no bucket was added: allocate (all pixels 0)
-  size_t written = 0;
-  for (size_t i = 0; i < pending_.size(); ++i) {
-    Pending& p = pending_[i];
-    const DisplaySpec& d = displays_[i];
-    auto fail = [&](const std::string& why) { return display_failure(d, why, diagnostics); };
-    bool ok = false;
-    if (p.fill) {
-      ok = write_image_file(d, p.fill->out, images, fail);
-      p.fill.reset();  // each image is released once written
-    } else {
-      p.depth.world_to_camera = matrices.world_to_camera;
-      p.depth.world_to_screen = matrices.world_to_screen;
-      std::string error;
-      ok = write_depth_display(p.depth, d, p.kind == DisplayKind::shadow, images, &error);
-      if (!ok) fail(error);
-      p.depth = image::DepthMap{};
-    }
-    written += ok ? 1 : 0;
-  }
-  return written;
+  if (!pending_) add(fb, PixelRect{});  // no bucket was added: allocate (all pixels 0)
+  return write_pending(pending_->displays, matrices, images, diagnostics);
 }
 
 }  // namespace reyes

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -149,7 +150,7 @@ class DisplayStream {
   PixelRect window_;
   bool streaming_ = false;
   std::once_flag started_;
-  std::vector<Pending> pending_;
+  std::unique_ptr<Pending> pending_;  // set by the first add()
 };
 
 }  // namespace reyes
