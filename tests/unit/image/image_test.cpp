@@ -56,8 +56,9 @@ class ImageFiles : public ::testing::Test {
   }
   void TearDown() override {
     std::error_code ec;
+    // The shared parent build/tmp stays: removing it when empty races with another test
+    // program's create_directories between its two mkdirs (seen in CI under ctest -j).
     fs::remove_all(dir_, ec);
-    fs::remove(dir_.parent_path(), ec);  // only when no other test program uses it
   }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
   std::vector<std::string> files() const {

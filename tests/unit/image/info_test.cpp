@@ -68,8 +68,7 @@ TEST(ReadInfo, WhatWriteWroteReadsBack) {
   EXPECT_EQ(info.channels, 1);
   EXPECT_EQ(info.data_type, "uint16");
   std::error_code ec;
-  fs::remove_all(dir, ec);
-  fs::remove(dir.parent_path(), ec);
+  fs::remove_all(dir, ec);  // build/tmp itself stays: other test programs share it
 }
 
 TEST(ReadInfo, MissingOrBadFileThrowsNamingIt) {
