@@ -236,10 +236,20 @@ void BucketRenderer::add_grid(ShadedGrid grid, base::Diagnostics& diagnostics,
 
 void BucketRenderer::hide_bucket(int bucket, const std::vector<const ShadedGrid*>& grids,
                                  BucketHider& hider, RenderStats& local) const {
-  const PixelRect region = bucket_rect(bucket).grown(margin_x_, margin_y_);
   const auto start = std::chrono::steady_clock::now();
-  hider.reset(region);
-  for (size_t k = 0; k < grids.size(); ++k) hider.add(*grids[k], static_cast<uint32_t>(k));
+  hider.reset(hider_region(bucket));
+  for (size_t k = 0; k < grids.size(); ++k) hider.add(*grids[k], k);
+  local.hide_seconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  resolve_bucket(hider, local);
+}
+
+PixelRect BucketRenderer::hider_region(int bucket) const {
+  return bucket_rect(bucket).grown(margin_x_, margin_y_);
+}
+
+void BucketRenderer::resolve_bucket(BucketHider& hider, RenderStats& local) const {
+  const auto start = std::chrono::steady_clock::now();
   hider.resolve();
   local.hide_seconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

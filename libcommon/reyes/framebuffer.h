@@ -145,6 +145,12 @@ class BucketRenderer {
   // holds the bucket's samples. Adds the hider's counters to `local`.
   void hide_bucket(int bucket, const std::vector<const ShadedGrid*>& grids, BucketHider& hider,
                    RenderStats& local) const;
+  // The region a hider of bucket `bucket` covers: its pixels and the filter's margins.
+  PixelRect hider_region(int bucket) const;
+  // The last step of hide_bucket() for a hider reset to hider_region(bucket) and given the
+  // bucket's grids some other way (BucketHider::add in any order, each with its sequence):
+  // resolves it and adds its counters to `local`.
+  void resolve_bucket(BucketHider& hider, RenderStats& local) const;
   // Filters the samples of the last hide_bucket(bucket, ...) on `hider` into the bucket's
   // framebuffer pixels (every float of each, which nothing wrote before: the framebuffer holds
   // indeterminate values until its bucket is filtered). Distinct buckets may be filtered

@@ -322,6 +322,7 @@ void BucketHider::prepare() {
   const size_t stride = static_cast<size_t>(stride_);
   // Padded by 4 for the 4-wide loads at the end of the last row.
   depth_.assign(n + 4, INFINITY);
+  depth_sequence_.resize(n + 4);  // read only where depth_ is finite, i.e. after a write
   pixel_pattern_.resize(pixels);
   size_t at = 0;
   for (int y = region_.y0; y < region_.y1; ++y) {
@@ -416,12 +417,13 @@ void BucketHider::prepare() {
 
 template <bool Aovs>
 [[gnu::always_inline]] inline void BucketHider::store(uint32_t sample, size_t out, float z,
-                                                      uint32_t sequence, uint32_t micropolygon,
+                                                      uint64_t sequence, uint32_t micropolygon,
                                                       const float* c, const float* o, bool matte,
                                                       const float* aov) {
   // The caller has checked that z lies in front of the nearest opaque fragment.
   if (o[0] >= 1 && o[1] >= 1 && o[2] >= 1) {
     depth_[sample] = z;
+    depth_sequence_[sample] = sequence;
     // What resolve() would make of it alone (a matte cuts a hole: nothing but depth).
     float* r = resolved_.data() + out;
     const float a = matte ? 0.0f : 1.0f;
@@ -448,7 +450,7 @@ template <bool Aovs>
   fragment_aovs_.insert(fragment_aovs_.end(), aov, aov + aov_floats_);
 }
 
-void BucketHider::add(const ShadedGrid& grid, uint32_t sequence) {
+void BucketHider::add(const ShadedGrid& grid, uint64_t sequence) {
   if (region_.empty()) return;
   if (!prepared_) prepare();
   const bool smooth = grid.interpolation == ShadingInterpolation::smooth;
@@ -460,7 +462,7 @@ void BucketHider::add(const ShadedGrid& grid, uint32_t sequence) {
 }
 
 template <bool Smooth, bool Aovs>
-void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
+void BucketHider::add_grid(const ShadedGrid& grid, uint64_t sequence) {
   // Which of the grid's AOVs feeds each render AOV (null: none, the fragment carries 0).
   if constexpr (Aovs) {
     aov_sources_.clear();
@@ -571,6 +573,18 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
   const float* row_lo = row_lo_.data() + 1;
   const float* row_hi = row_hi_.data() + 1;
   uint64_t hits = 0;
+  // Of the lanes in `level` (level with their sample's opaque fragment), those whose fragment
+  // has a higher sequence than this grid's, which therefore takes the sample.
+  const uint64_t* depth_sequence = depth_sequence_.data();
+  auto lower_sequence_lanes = [depth_sequence, sequence](unsigned level, const size_t* qk) {
+    unsigned bits = 0;
+    do {
+      const int l = std::countr_zero(level);
+      level &= level - 1;
+      if (sequence < depth_sequence[qk[l / 4] + static_cast<size_t>(l % 4)]) bits |= 1u << l;
+    } while (level != 0);
+    return bits;
+  };
 
   for (int j = j_first; j <= j_last; ++j) {
     for (int i = i_first; i <= i_last; ++i) {
@@ -832,10 +846,13 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
           if (perspective) sz = one / sz;
           m &= (sz >= near_clip) & (sz <= far_clip);
           hits += popcount_v(mask_bits_v(m));
-          // Behind (or level with) the nearest opaque fragment: hidden, whatever its
-          // colour. The earlier fragment wins a tie.
-          m &= sz < load_quarters(depth, qk);
-          unsigned bits = mask_bits_v(m);
+          // Behind the nearest opaque fragment: hidden, whatever its colour. Level with it:
+          // hidden unless this grid's sequence is lower (rare, so lane by lane).
+          const fv dq = load_quarters(depth, qk);
+          unsigned bits = mask_bits_v(m & (sz < dq));
+          if (const unsigned level = mask_bits_v(m & (sz == dq)); level != 0) [[unlikely]] {
+            bits |= lower_sequence_lanes(level, qk);
+          }
           if (bits == 0) continue;
           float zl[vector_lanes];
           std::memcpy(zl, &sz, sizeof zl);
@@ -858,6 +875,7 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
               std::memcpy(r, record, sizeof record);
               r[sample_layout::depth] = zl[l];
               q_depth[q][c] = zl[l];
+              depth_sequence_[qk[q] + static_cast<size_t>(c)] = sequence;
             } while (bits != 0);
             continue;
           }
@@ -905,13 +923,37 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint32_t sequence) {
           if (perspective) sz = 1 / sz;
           if (!(sz >= near_clip && sz <= far_clip)) continue;
           ++hits;
-          if (!(sz < depth[sample])) continue;
+          if (!(sz < depth[sample]) &&
+              !(sz == depth[sample] && sequence < depth_sequence_[sample])) {
+            continue;
+          }
           shade_sample(sample, row_out[ky] + col_out[kx], sz, w0, w1, first);
         }
       }
     }
   }
   stats_.sample_hits += hits;
+}
+
+void BucketHider::farthest_opaque_depths(std::vector<float>& out) const {
+  const int w = region_.width();
+  const int h = region_.height();
+  out.assign(static_cast<size_t>(std::max(0, w)) * static_cast<size_t>(std::max(0, h)), INFINITY);
+  if (!prepared_) return;
+  const int xs = pattern_.xsamples();
+  const int ys = pattern_.ysamples();
+  for (int py = 0; py < h; ++py) {
+    for (int px = 0; px < w; ++px) {
+      float farthest = -INFINITY;
+      for (int sj = 0; sj < ys; ++sj) {
+        const float* d = depth_.data() +
+                         static_cast<size_t>(py * ys + sj) * static_cast<size_t>(sub_w_) +
+                         static_cast<size_t>(px * xs);
+        for (int si = 0; si < xs; ++si) farthest = std::max(farthest, d[si]);
+      }
+      out[static_cast<size_t>(py) * static_cast<size_t>(w) + static_cast<size_t>(px)] = farthest;
+    }
+  }
 }
 
 void BucketHider::mark_touched() {

@@ -74,12 +74,14 @@ class BucketHider {
   void reset(PixelRect region);
 
   // Busts `grid` into micropolygons and records the fragments it leaves on the region's
-  // samples. `sequence` orders fragments at equal depth (the grid's arrival number): results
-  // depend only on the grids and their sequence numbers, never on the order of calls from
-  // different buckets. A sample on an edge shared by two micropolygons (or by the two triangles
-  // of one) belongs to exactly one of them (the fill rule); a micropolygon covers a sample at
-  // most once, bow-ties included. The grid must pass ShadedGrid::check().
-  void add(const ShadedGrid& grid, uint32_t sequence);
+  // samples. `sequence` orders fragments at equal depth, the lower first (an opaque fragment
+  // level with another keeps the sample when its sequence is lower): results depend only on
+  // the grids and their sequence numbers, never on the order of the calls, so a bucket's grids
+  // can be added as they come. Within one grid, the earlier micropolygon wins a tie. A sample on an
+  // edge shared by two micropolygons (or by the two triangles of one) belongs to exactly one of
+  // them (the fill rule); a micropolygon covers a sample at most once, bow-ties included. The grid
+  // must pass ShadedGrid::check().
+  void add(const ShadedGrid& grid, uint64_t sequence);
 
   // Composites every sample's fragments front to back; afterwards resolved() and touched()
   // are valid.
@@ -108,6 +110,10 @@ class BucketHider {
   int pattern_at(int x, int y) const {
     return prepared_ ? pixel_pattern_[pixel_index(x, y)] : pattern_.pattern_of(x, y);
   }
+  // Per pixel of region() (row-major), the farthest of its samples' nearest opaque depths
+  // (+inf when some sample has no opaque fragment yet): whatever is added later and lies
+  // behind it at every sample a pixel's area holds is hidden there.
+  void farthest_opaque_depths(std::vector<float>& out) const;
   const HiderStats& stats() const { return stats_; }
   // The memory the sample and fragment storage held for this region (measured at resolve()).
   size_t peak_bytes() const { return peak_bytes_; }
@@ -116,7 +122,7 @@ class BucketHider {
   struct Fragment {
     uint32_t sample;  // internal index (sub-cell raster order, see sample_x_)
     float z;
-    uint32_t sequence;
+    uint64_t sequence;
     uint32_t micropolygon;
     float c[3];
     float o[3];
@@ -133,11 +139,11 @@ class BucketHider {
   // Sets touched_ from depth_ and the fragments (after the fragments are sorted).
   void mark_touched();
   template <bool Smooth, bool Aovs>
-  void add_grid(const ShadedGrid& grid, uint32_t sequence);
+  void add_grid(const ShadedGrid& grid, uint64_t sequence);
   // Records a visible fragment of internal sample `sample`, whose resolved values start at
   // resolved_[out].
   template <bool Aovs>
-  void store(uint32_t sample, size_t out, float z, uint32_t sequence, uint32_t micropolygon,
+  void store(uint32_t sample, size_t out, float z, uint64_t sequence, uint32_t micropolygon,
              const float* c, const float* o, bool matte, const float* aov);
 
   const HiderSettings& settings_;
@@ -172,8 +178,10 @@ class BucketHider {
   std::vector<float> pattern_col_hi_;
   std::vector<float> pattern_row_lo_;
   std::vector<float> pattern_row_hi_;
-  // The depth of each sample's nearest opaque fragment (+inf: none).
+  // The depth of each sample's nearest opaque fragment (+inf: none), and that fragment's
+  // sequence (valid where the depth is finite).
   std::vector<float> depth_;
+  std::vector<uint64_t> depth_sequence_;
   // resolved_ doubles as the opaque storage: an opaque fragment writes its final resolved
   // values there at once ({c, 1, 1, 1, z} or, for a matte, {0, 0, 0, 0, 0, 0, z}), so that
   // resolve() only visits samples with partly transparent fragments. The resolved offset of

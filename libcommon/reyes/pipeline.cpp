@@ -20,11 +20,14 @@ namespace reyes {
 
 namespace {
 
-// bound_span, and the area of the bound's raster box inside the sample region.
+// bound_span, the area of the bound's raster box inside the sample region, and the box itself
+// when there is one (left empty when the bound crosses the eye plane or projects badly).
 std::optional<BucketSpan> span_and_area(const Imath::Box3f& bound, const geom::DiceContext& ctx,
-                                        const BucketRenderer& renderer, double* area) {
+                                        const BucketRenderer& renderer, double* area,
+                                        Imath::Box2f* box = nullptr) {
   const PixelRect region = renderer.sample_region();
   *area = static_cast<double>(region.width()) * region.height();
+  if (box) box->makeEmpty();
   if (renderer.bucket_count() == 0 || bound.isEmpty()) return std::nullopt;
   const BucketSpan all{0, 0, renderer.buckets_x() - 1, renderer.buckets_y() - 1};
   // Across the eye plane a projection means nothing: any bucket may be reached.
@@ -46,6 +49,7 @@ std::optional<BucketSpan> span_and_area(const Imath::Box3f& bound, const geom::D
   const double w = std::min<double>(maxx, region.x1) - std::max<double>(minx, region.x0);
   const double h = std::min<double>(maxy, region.y1) - std::max<double>(miny, region.y0);
   *area = w > 0 && h > 0 ? w * h : 0;
+  if (box) *box = Imath::Box2f({minx, miny}, {maxx, maxy});
   return renderer.span_of(minx, miny, maxx, maxy);
 }
 
@@ -92,6 +96,7 @@ struct Piece {
   float zmin = 0;
   float zmax = 0;
   double work = 0;         // estimated micropolygons: raster box area / shading rate
+  Imath::Box2f box;        // raster box of the bound (empty: unknown, never occlusion-tested)
   bool forwarded = false;  // it (or a parent) skipped a bucket where it was hidden
 };
 
@@ -106,46 +111,15 @@ struct GridRec {
   BucketSpan span;
   std::atomic<int> refs{0};
   size_t bytes = 0;
-  // For the cheap occlusion pre-checks: every vertex fully opaque, the raster box, nearest z.
-  bool opaque = false;
-  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-  float zmin = 0;
-  double micropolygons = 0;
   bool forwarded = false;  // from a piece that skipped buckets where it was hidden
+  bool in_front = false;   // reaches the frontier bucket it was made in
 };
-
-// Fills the pre-check fields of `rec` from its grid.
-void describe(GridRec& rec) {
-  const ShadedGrid& g = *rec.grid;
-  bool opaque = true;
-  for (float o : g.oi) opaque = opaque && o >= 1;
-  float x0 = FLT_MAX, y0 = FLT_MAX, x1 = -FLT_MAX, y1 = -FLT_MAX, z0 = FLT_MAX;
-  for (size_t v = 0; v < g.vertex_count(); ++v) {
-    const float x = g.p[3 * v], y = g.p[3 * v + 1], z = g.p[3 * v + 2];
-    if (!std::isfinite(x) || !std::isfinite(y)) {
-      opaque = false;  // clipped at the eye: its coverage is not its box
-      continue;
-    }
-    x0 = std::min(x0, x);
-    x1 = std::max(x1, x);
-    y0 = std::min(y0, y);
-    y1 = std::max(y1, y);
-    z0 = std::min(z0, z);
-  }
-  rec.opaque = opaque;
-  rec.x0 = x0;
-  rec.y0 = y0;
-  rec.x1 = x1;
-  rec.y1 = y1;
-  rec.zmin = z0;
-  rec.micropolygons = static_cast<double>(std::max(0, g.usize - 1)) * std::max(0, g.vsize - 1);
-}
 
 // Fills a piece's span, nearest z and work estimate from its bound (p.prim->bound()).
 void locate(Piece& p, const Imath::Box3f& bound, const geom::DiceContext& ctx,
             const BucketRenderer& renderer) {
   double area = 0;
-  p.span = span_and_area(bound, ctx, renderer, &area);
+  p.span = span_and_area(bound, ctx, renderer, &area, &p.box);
   p.zmin = bound.min.z;
   p.zmax = bound.max.z;
   p.work = area / std::max(ctx.shading_rate, 1e-6f);
@@ -153,6 +127,12 @@ void locate(Piece& p, const Imath::Box3f& bound, const geom::DiceContext& ctx,
 
 bool rec_less(const GridRec* a, const GridRec* b) {
   return key_less(a->item, a->path, b->item, b->path);
+}
+
+// A grid's sequence in every hider: its (primitive, split path) order. Every grid comes from
+// a planned leaf, whose path is that one index, so the order is the one key_less gives.
+uint64_t sequence_of(uint32_t item, const Path& path) {
+  return (static_cast<uint64_t>(item) << 32) | (path.empty() ? 0u : path.back());
 }
 
 size_t grid_bytes(const ShadedGrid& g) {
@@ -197,9 +177,15 @@ class Run {
 
   ~Run() {
     // Grids still referenced after a failure.
-    for (Bucket& b : buckets_) {
-      for (GridRec* r : b.grids) {
+    auto release = [](std::vector<GridRec*>& list) {
+      for (GridRec* r : list) {
         if (r->refs.fetch_sub(1) == 1) delete r;
+      }
+    };
+    for (Bucket& b : buckets_) release(b.grids);
+    for (std::unique_ptr<Front>& f : fronts_) {
+      for (QueuedGrid& q : f->queue) {
+        if (q.rec->refs.fetch_sub(1) == 1) delete q.rec;
       }
     }
   }
@@ -218,6 +204,7 @@ class Run {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       open_next();
+      advance();
     }
     const int workers = std::max(1, settings_.threads);
     if (settings_.workers && settings_.workers->helpers() >= workers - 1) {
@@ -242,109 +229,196 @@ class Run {
   }
 
  private:
+  // A bucket ready to be finished: hidden from its grid list with a worker's hider, or (the
+  // buckets that were the frontier) resolved from the hider its grids were added to.
+  struct HideJob {
+    int bucket = 0;
+    std::unique_ptr<BucketHider> hider;
+  };
+
+  struct QueuedGrid {
+    int wave = 0;
+    GridRec* rec = nullptr;
+  };
+
+  // A bucket's hider from when it becomes the frontier until its hide is queued: one thread at
+  // a time (busy) adds the grids of its queue (each holds a reference for it) as they are
+  // shaded; closed once the bucket is refined (no more grids will be queued).
+  struct Front {
+    int bucket = 0;
+    std::unique_ptr<BucketHider> hider;
+    std::deque<QueuedGrid> queue;  // in wave order
+    bool busy = false;
+    bool closed = false;
+  };
+
+  // With the lock held: a front for `bucket`, whose queue takes over the grids routed to it so
+  // far (wave 0; their references pass to the queue).
+  Front* make_front(int bucket) {
+    auto front = std::make_unique<Front>();
+    front->bucket = bucket;
+    if (spare_hiders_.empty()) {
+      front->hider = std::make_unique<BucketHider>(renderer_.make_hider());
+    } else {
+      front->hider = std::move(spare_hiders_.back());
+      spare_hiders_.pop_back();
+    }
+    front->hider->reset(renderer_.hider_region(bucket));
+    std::vector<GridRec*>& grids = buckets_[static_cast<size_t>(bucket)].grids;
+    for (GridRec* r : grids) front->queue.push_back({0, r});
+    grids.clear();
+    fronts_.push_back(std::move(front));
+    return fronts_.back().get();
+  }
+
   // With the lock held, after the frontier bucket's refinement is complete (or at the start):
-  // queues the finished bucket's hide and opens the next bucket that has pieces.
+  // opens the next bucket that has pieces, queueing the hides of those without. The grids
+  // routed to it before are wave 0 of its hider (see advance()). The bucket after it gets its
+  // front at once (ahead_), so that idle workers can add the grids reaching it meanwhile.
   void open_next() {
     while (frontier_ < total_) {
       Bucket& b = buckets_[static_cast<size_t>(frontier_)];
+      Front* front = nullptr;
+      if (ahead_ && ahead_->bucket == frontier_) front = std::exchange(ahead_, nullptr);
       if (b.queue.empty()) {
-        hides_.push_back(frontier_++);
+        if (front) {
+          front->closed = true;
+        } else {
+          hides_.push_back({frontier_, nullptr});
+        }
+        ++frontier_;
         continue;
       }
       pending_ = std::move(b.queue);
       b.queue.clear();
       b.queue.shrink_to_fit();
-      depth_ = std::numeric_limits<float>::infinity();
-      tested_cost_ = 0;
-      next_wave();
+      cur_ = front ? front : make_front(frontier_);
+      wave_ = 0;
+      snapped_ = -1;
+      added_since_snap_ = false;
+      phase_ = Phase::refine;
+      if (frontier_ + 1 < total_) ahead_ = make_front(frontier_ + 1);
       return;
     }
     phase_ = Phase::idle;
   }
 
-  // With the lock held, when no piece of the frontier bucket is being refined: starts its next
-  // wave, or finishes the bucket when no piece is left. A wave is the nearest waiting piece
-  // with every other piece that starts before it ends in depth (so none can hide another),
-  // at most kMaxWave pieces, in (depth, primitive, split path) order:
-  // the nearer surfaces are hidden first, so that the farther ones can be tested against them.
-  void next_wave() {
-    if (pending_.empty()) {
-      hides_.push_back(frontier_++);
-      open_next();
-      return;
-    }
-    std::sort(pending_.begin(), pending_.end(), [](const Piece& a, const Piece& b) {
-      if (a.zmin != b.zmin) return a.zmin < b.zmin;
-      return piece_less(a, b);
-    });
-    if (settings_.occlusion_culling && worth_testing(frontier_)) {
-      phase_ = Phase::prepare;
-      return;
-    }
-    // The bucket's last test stays valid: more grids can only bring its depths nearer.
-    load_wave(depth_);
-  }
-
-  void load_wave(float depth) {
-    constexpr size_t kMinWave = 1, kMaxWave = 64;
-    const float front_end = pending_.front().zmax;
-    size_t n = 0;
-    while (n < pending_.size() && n < kMaxWave && (n < kMinWave || pending_[n].zmin <= front_end)) {
-      ++n;
-    }
-    for (size_t i = 0; i < n; ++i) ready_.push_back(std::move(pending_[i]));
-    pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(n));
-    refining_ += static_cast<int>(n);
-    depth_ = depth;
-    phase_ = Phase::refine;
-  }
-
-  // Whether the occlusion hide of bucket `b` could cull anything, by necessary conditions —
-  // the opaque early grids' boxes must add up to the bucket's sample area (to cover it), and
-  // a waiting piece must start behind the nearest of them (the farthest sample depth is at
-  // least that) — and pay: the candidates' estimated micropolygons, shaded and hidden, must
-  // outnumber those the test hides. With the lock held.
-  bool worth_testing(int b) const {
-    const Bucket& bucket = buckets_[static_cast<size_t>(b)];
-    if (bucket.grids.empty()) return false;
-    const PixelRect region =
-        renderer_.bucket_rect(b).grown(renderer_.margin_x(), renderer_.margin_y());
-    double area = 0, cost = 0;
-    for (const GridRec* r : bucket.grids) cost += r->micropolygons;
-    // A new test only when the grids grew by half since the last one.
-    if (cost < 1.5 * tested_cost_) return false;
-    for (const GridRec* r : bucket.grids) {
-      if (!r->opaque) continue;
-      const double w = std::min<double>(r->x1, region.x1) - std::max<double>(r->x0, region.x0);
-      const double h = std::min<double>(r->y1, region.y1) - std::max<double>(r->y0, region.y0);
-      if (w > 0 && h > 0) area += w * h;
-    }
-    if (area < static_cast<double>(region.width()) * region.height()) return false;
-    // At each of 3 × 3 probe points some opaque grid's box must hold it, and the depth there
-    // is at least the nearest z of those grids: the farthest depth is at least the largest.
-    float nearest = -FLT_MAX;
-    for (int j = 0; j < 3; ++j) {
-      for (int i = 0; i < 3; ++i) {
-        const float px = static_cast<float>(region.x0) + 0.5f +
-                         static_cast<float>(region.width() - 1) * 0.5f * static_cast<float>(i);
-        const float py = static_cast<float>(region.y0) + 0.5f +
-                         static_cast<float>(region.height() - 1) * 0.5f * static_cast<float>(j);
-        float here = FLT_MAX;
-        for (const GridRec* r : bucket.grids) {
-          if (r->opaque && px >= r->x0 && px <= r->x1 && py >= r->y0 && py <= r->y1)
-            here = std::min(here, r->zmin);
+  // With the lock held, whenever the frontier's state changed: takes the depth snapshots that
+  // became due, then starts the next wave or finishes the bucket when it can.
+  //
+  // Waves: wave 0 is the grids routed to the bucket before it opened; wave w ≥ 1 is the
+  // nearest waiting piece with every other piece that starts before it ends in depth (so none
+  // can hide another), at least kMinWave and at most kMaxWave pieces, in (depth, primitive,
+  // split path) order, so that nearer surfaces are hidden before farther ones are tested.
+  // Snapshot S_k is the hider's farthest opaque depths after exactly the grids of waves ≤ k
+  // (the hider's result does not depend on the order they were added in); wave w is tested
+  // against S_(w−1), a fixed set whatever the threads did. While a wave is refined, one thread
+  // adds its grids as they come; workers with nothing else to do add those of the next bucket
+  // (ahead_) and of refined buckets.
+  void advance() {
+    while (phase_ == Phase::refine) {
+      const bool wave_closed = refining_ == 0 && ready_.empty();
+      const int closed = wave_closed ? wave_ : wave_ - 1;
+      // S_k is due once wave k is closed and its last grid is in the hider; the drain takes
+      // no grid of a later wave before that (see work()).
+      while (snapped_ < closed && !cur_->busy &&
+             (cur_->queue.empty() || cur_->queue.front().wave > snapped_ + 1)) {
+        ++snapped_;
+        if (!settings_.occlusion_culling) continue;
+        std::vector<float>& slot = snapshots_[snapped_ % 2];
+        if (added_since_snap_ || snapped_ == 0) {
+          const auto start = Clock::now();
+          cur_->hider->farthest_opaque_depths(slot);
+          ++stats_.occlusion_tests;
+          stats_.occlusion_seconds += std::chrono::duration<double>(Clock::now() - start).count();
+        } else {
+          slot = snapshots_[(snapped_ + 1) % 2];
         }
-        if (here == FLT_MAX) return false;
-        nearest = std::max(nearest, here);
+        added_since_snap_ = false;
+      }
+      if (!wave_closed) return;
+      if (pending_.empty()) {
+        // Refined: the next bucket can open while this one's last grids go into its hider.
+        cur_->closed = true;
+        cur_ = nullptr;
+        ++frontier_;
+        retire_fronts();
+        open_next();
+        continue;
+      }
+      const int next = wave_ + 1;
+      const int tested_against = next - 1;
+      if (snapped_ < tested_against) return;
+      std::sort(pending_.begin(), pending_.end(), [](const Piece& a, const Piece& b) {
+        if (a.zmin != b.zmin) return a.zmin < b.zmin;
+        return piece_less(a, b);
+      });
+      constexpr size_t kMinWave = 1, kMaxWave = 64;
+      const float front_end = pending_.front().zmax;
+      size_t n = 0;
+      while (n < pending_.size() && n < kMaxWave &&
+             (n < kMinWave || pending_[n].zmin <= front_end)) {
+        ++n;
+      }
+      for (size_t i = 0; i < n; ++i) ready_.push_back(std::move(pending_[i]));
+      pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(n));
+      refining_ += static_cast<int>(n);
+      wave_ = next;
+      wave_depths_ = settings_.occlusion_culling ? &snapshots_[tested_against % 2] : nullptr;
+      return;
+    }
+  }
+
+  // With the lock held: queues the hides of the closed fronts whose hiders are complete.
+  void retire_fronts() {
+    for (auto it = fronts_.begin(); it != fronts_.end();) {
+      Front& f = **it;
+      if (f.closed && f.queue.empty() && !f.busy) {
+        hides_.push_back({f.bucket, std::move(f.hider)});
+        it = fronts_.erase(it);
+      } else {
+        ++it;
       }
     }
-    double gain = 0;
-    for (const Piece& p : pending_) {
-      // Pieces behind the last test's depth are culled without a new one.
-      if (p.span && p.zmin > nearest && p.zmin <= depth_) gain += p.work;
+  }
+
+  // The front whose queue a worker should add to its hider next (null: none can be): the
+  // frontier's first, as its waves wait for it.
+  Front* drainable() const {
+    if (cur_ && !cur_->busy && !cur_->queue.empty() && cur_->queue.front().wave <= snapped_ + 1)
+      return cur_;
+    for (const std::unique_ptr<Front>& f : fronts_) {
+      if (f->closed && !f->busy && !f->queue.empty()) return f.get();
     }
-    // A culled piece saves its shading and its hiding, a test costs one hiding.
-    return gain > 2 * cost;
+    if (ahead_ && !ahead_->busy && !ahead_->queue.empty()) return ahead_;
+    return nullptr;
+  }
+
+  // Whether every sample that piece `p` can reach in the frontier bucket (the pixels its raster
+  // box overlaps) has an opaque fragment nearer than the piece's nearest z in `depths` (a
+  // snapshot of the bucket's hider over `region`, which no one writes while the wave that
+  // tests against it is refined).
+  static bool hidden_in(const Piece& p, const std::vector<float>& depths, const PixelRect& region) {
+    if (depths.empty() || p.box.isEmpty()) return false;
+    const int x0 = std::max(
+        region.x0,
+        static_cast<int>(std::floor(std::max(p.box.min.x, static_cast<float>(region.x0 - 1)))));
+    const int y0 = std::max(
+        region.y0,
+        static_cast<int>(std::floor(std::max(p.box.min.y, static_cast<float>(region.y0 - 1)))));
+    const int x1 = std::min(
+        region.x1 - 1,
+        static_cast<int>(std::floor(std::min(p.box.max.x, static_cast<float>(region.x1)))));
+    const int y1 = std::min(
+        region.y1 - 1,
+        static_cast<int>(std::floor(std::min(p.box.max.y, static_cast<float>(region.y1)))));
+    float farthest = -std::numeric_limits<float>::infinity();  // no pixel: nothing to reach
+    const size_t w = static_cast<size_t>(region.width());
+    for (int y = y0; y <= y1; ++y) {
+      const float* row = depths.data() + static_cast<size_t>(y - region.y0) * w;
+      for (int x = x0; x <= x1; ++x) farthest = std::max(farthest, row[x - region.x0]);
+    }
+    return p.zmin > farthest;
   }
 
   void fail() {
@@ -358,41 +432,61 @@ class Run {
     RenderStats local;
     std::unique_lock<std::mutex> lock(mutex_);
     while (!failure_) {
-      if (!hides_.empty()) {
-        const int b = hides_.front();
-        hides_.pop_front();
+      if (Front* front = drainable()) {
+        // A hider is the one thing only one thread can work on: first in line. One wave's
+        // grids at a time, and none of the frontier's wave k + 1 before S_k is taken.
+        front->busy = true;
         ++running_;
-        std::vector<GridRec*> list;
-        list.swap(buckets_[static_cast<size_t>(b)].grids);
+        std::vector<GridRec*> batch;
+        const int wave = front->queue.front().wave;
+        while (!front->queue.empty() && front->queue.front().wave == wave) {
+          batch.push_back(front->queue.front().rec);
+          front->queue.pop_front();
+        }
         lock.unlock();
+        const auto start = Clock::now();
         try {
-          hide(b, list, hider, local);
+          for (const GridRec* r : batch) {
+            front->hider->add(*r->grid, sequence_of(r->item, r->path));
+          }
         } catch (...) {
           fail();
         }
+        for (GridRec* r : batch) {
+          if (r->refs.fetch_sub(1) == 1) {
+            live_bytes_.fetch_sub(r->bytes);
+            delete r;
+          }
+        }
+        local.hide_seconds += std::chrono::duration<double>(Clock::now() - start).count();
         lock.lock();
+        front->busy = false;
+        if (front == cur_) added_since_snap_ = true;
         --running_;
+        advance();
+        retire_fronts();
         cv_.notify_all();
         continue;
       }
-      if (phase_ == Phase::prepare) {
-        phase_ = Phase::preparing;
+      if (!hides_.empty()) {
+        HideJob job = std::move(hides_.front());
+        hides_.pop_front();
         ++running_;
-        std::vector<GridRec*> list = buckets_[static_cast<size_t>(frontier_)].grids;
-        const int b = frontier_;
-        tested_cost_ = 0;
-        for (const GridRec* r : list) tested_cost_ += r->micropolygons;
+        std::vector<GridRec*> list;
+        list.swap(buckets_[static_cast<size_t>(job.bucket)].grids);
         lock.unlock();
-        float depth = std::numeric_limits<float>::infinity();
         try {
-          depth = occlusion_depth(b, list, hider);
+          if (job.hider) {
+            finish(job.bucket, *job.hider, local);
+          } else {
+            hide(job.bucket, list, hider, local);
+          }
         } catch (...) {
           fail();
         }
         lock.lock();
+        if (job.hider) spare_hiders_.push_back(std::move(job.hider));
         --running_;
-        ++stats_.occlusion_tests;
-        load_wave(std::min(depth, depth_));
         cv_.notify_all();
         continue;
       }
@@ -401,12 +495,13 @@ class Run {
         ready_.pop_front();
         ++running_;
         const int f = frontier_;
-        const float depth = depth_;
+        const std::vector<float>* depths = wave_depths_;
+        const PixelRect region = cur_->hider->region();
         lock.unlock();
         StepResult r;
         const auto start = Clock::now();
         try {
-          step(std::move(p), f, depth, r);
+          step(std::move(p), f, depths, region, r);
         } catch (...) {
           fail();
         }
@@ -416,7 +511,7 @@ class Run {
         --refining_;
         stats_.refine_seconds += seconds;
         merge(std::move(r));
-        if (refining_ == 0 && ready_.empty()) next_wave();
+        advance();
         cv_.notify_all();
         continue;
       }
@@ -425,39 +520,6 @@ class Run {
     }
     renderer_.merge_stats(local);
     cv_.notify_all();
-  }
-
-  // Hides a bucket's early grids for the occlusion test: the farthest depth of its samples,
-  // or infinity when a sample is not covered by an opaque surface.
-  float occlusion_depth(int bucket, std::vector<GridRec*> list, BucketHider& hider) {
-    const auto start = Clock::now();
-    std::sort(list.begin(), list.end(), rec_less);
-    std::vector<const ShadedGrid*> grids;
-    grids.reserve(list.size());
-    for (const GridRec* r : list) grids.push_back(r->grid.get());
-    RenderStats scratch;
-    renderer_.hide_bucket(bucket, grids, hider, scratch);
-    const PixelRect& region = hider.region();
-    const int n = renderer_.settings().hider.xsamples * renderer_.settings().hider.ysamples;
-    float farthest = -FLT_MAX;
-    for (int y = region.y0; y < region.y1; ++y) {
-      for (int x = region.x0; x < region.x1; ++x) {
-        for (int s = 0; s < n; ++s) {
-          const float z = hider.resolved(x, y, s)[sample_layout::depth];
-          if (!(z < FLT_MAX)) {
-            farthest = std::numeric_limits<float>::infinity();
-            break;
-          }
-          farthest = std::max(farthest, z);
-        }
-        if (std::isinf(farthest)) break;
-      }
-      if (std::isinf(farthest)) break;
-    }
-    const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-    std::lock_guard<std::mutex> lock(mutex_);
-    stats_.occlusion_seconds += seconds;
-    return farthest;
   }
 
   void hide(int bucket, std::vector<GridRec*>& list, BucketHider& hider, RenderStats& local) {
@@ -473,6 +535,16 @@ class Run {
       }
     }
     list.clear();
+    filter(bucket, hider, local);
+  }
+
+  // A former frontier bucket: its grids are in `hider` already.
+  void finish(int bucket, BucketHider& hider, RenderStats& local) {
+    renderer_.resolve_bucket(hider, local);
+    filter(bucket, hider, local);
+  }
+
+  void filter(int bucket, const BucketHider& hider, RenderStats& local) {
     renderer_.filter_bucket(bucket, hider, local);
     if (on_done_) {
       std::lock_guard<std::mutex> lock(done_mutex_);
@@ -480,10 +552,11 @@ class Run {
     }
   }
 
-  // One refinement step of a piece taken up in bucket `f`: occlusion test, then cull, split or
-  // dice and shade.
-  void step(Piece p, int f, float depth, StepResult& r) {
-    if (p.span && p.zmin > depth) {
+  // One refinement step of a piece taken up in the frontier bucket `f`: occlusion test against
+  // `depths` (null: none) over the bucket's hider region, then cull, split or dice and shade.
+  void step(Piece p, int f, const std::vector<float>* depths, const PixelRect& region,
+            StepResult& r) {
+    if (p.span && depths && hidden_in(p, *depths, region)) {
       // Behind every sample of this bucket: try the next bucket it touches.
       const int next = next_bucket_in(*p.span, buckets_x_, f + 1);
       if (next < 0) {
@@ -555,7 +628,7 @@ class Run {
         rec->path = p.path;
         rec->span = *span;
         rec->forwarded = p.forwarded;
-        describe(*rec);
+        rec->in_front = span->contains(f % buckets_x_, f / buckets_x_);
         r.grids.push_back(std::move(rec));
       }
     }
@@ -569,16 +642,26 @@ class Run {
     for (auto& [b, p] : r.later) buckets_[static_cast<size_t>(b)].queue.push_back(std::move(p));
     for (std::unique_ptr<GridRec>& rec : r.grids) {
       int refs = 0;
+      if (rec->in_front) {
+        cur_->queue.push_back({wave_, rec.get()});
+        ++refs;
+      }
       const BucketSpan& s = rec->span;
       for (int by = s.by0; by <= s.by1; ++by) {
         for (int bx = s.bx0; bx <= s.bx1; ++bx) {
-          // Buckets before the frontier are hidden already (or being hidden).
+          // Buckets before the frontier are hidden already (or being hidden); the frontier's
+          // hider gets the grid from its queue.
           const int b = by * buckets_x_ + bx;
-          if (b < frontier_) continue;
-          buckets_[static_cast<size_t>(b)].grids.push_back(rec.get());
+          if (b <= frontier_) continue;
+          if (ahead_ && b == ahead_->bucket) {
+            ahead_->queue.push_back({0, rec.get()});
+          } else {
+            buckets_[static_cast<size_t>(b)].grids.push_back(rec.get());
+          }
           ++refs;
         }
       }
+      stats_.total_grid_bytes += rec->bytes;
       if (refs == 0) {
         // Reaching only hidden buckets: where its piece was found hidden, or (bounds that
         // were too small) somewhere already finished.
@@ -586,7 +669,6 @@ class Run {
         continue;
       }
       rec->refs.store(refs);
-      stats_.total_grid_bytes += rec->bytes;
       const size_t live = live_bytes_.fetch_add(rec->bytes) + rec->bytes;
       stats_.peak_grid_bytes = std::max(stats_.peak_grid_bytes, live);
       rec.release();
@@ -607,7 +689,7 @@ class Run {
   }
 
  private:
-  enum class Phase { idle, prepare, preparing, refine };
+  enum class Phase { idle, refine };
 
   const std::vector<PipelineItem>& items_;
   BucketRenderer& renderer_;
@@ -627,9 +709,17 @@ class Run {
   std::deque<Piece> ready_;     // the current wave's pieces not yet taken
   int refining_ = 0;            // pieces of the current wave queued or being refined
   int running_ = 0;             // tasks being run
-  float depth_ = std::numeric_limits<float>::infinity();  // the frontier's occlusion depth
-  double tested_cost_ = 0;  // micropolygons its last occlusion test hid
-  std::deque<int> hides_;
+  std::vector<std::unique_ptr<Front>> fronts_;  // in bucket order
+  Front* cur_ = nullptr;                        // the frontier bucket's (in fronts_)
+  Front* ahead_ = nullptr;                      // the next bucket's (in fronts_)
+  // The frontier's waves and the snapshots of its hider's depths (occlusion culling).
+  int wave_ = 0;      // the frontier's wave being refined, or the last one
+  int snapped_ = -1;  // the last wave k whose snapshot S_k was taken (advance())
+  bool added_since_snap_ = false;
+  std::vector<float> snapshots_[2];                  // S_k in snapshots_[k % 2]
+  const std::vector<float>* wave_depths_ = nullptr;  // what the current wave is tested against
+  std::vector<std::unique_ptr<BucketHider>> spare_hiders_;
+  std::deque<HideJob> hides_;
   std::atomic<size_t> live_bytes_{0};
   std::vector<Output> outputs_;
   PipelineStats stats_;

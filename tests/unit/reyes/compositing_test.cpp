@@ -1,7 +1,11 @@
 // shading.md T-23 … T-27 with synthetic grids: one pixel, box 1×1, one centred sample.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cfloat>
+#include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "reyes/hider.h"
 #include "reyes_test_util.h"
@@ -187,3 +191,80 @@ TEST(Compositing, DepthFilters) {
 }
 
 }  // namespace
+
+namespace tie_order {
+
+// 6 × 4 pixels, 2 × 2 jittered samples: opaque rectangles level with each other (fast path and,
+// with smooth shading, the general path), a transparent one level with them, one in front.
+std::vector<reyes::ShadedGrid> level_grids() {
+  std::vector<reyes::ShadedGrid> g;
+  g.push_back(rect_grid(-1, -1, 4, 5, 7, {1, 0, 0}));
+  g.push_back(rect_grid(1, -1, 7, 5, 7, {0, 1, 0}));
+  g.push_back(rect_grid(0.5f, 0.5f, 5.5f, 3.5f, 7, {0, 0, 1}));
+  g.back().interpolation = reyes::ShadingInterpolation::smooth;
+  g.push_back(rect_grid(2, 0, 6, 4, 7, {1, 1, 0}, 0.5f));
+  g.push_back(rect_grid(4, 1, 5, 2, 3, {0, 1, 1}));
+  return g;
+}
+
+std::vector<float> resolve_in(const std::vector<size_t>& order, std::vector<float>* farthest) {
+  reyes::HiderSettings hs;
+  const reyes::SamplePattern pattern(2, 2, true, 11);
+  reyes::BucketHider hider(hs, pattern, reyes::PixelRect{0, 0, 6, 4});
+  const std::vector<reyes::ShadedGrid> grids = level_grids();
+  // Sequences far apart and above 2^32, as the pipeline's (primitive << 32 | leaf) are.
+  for (size_t k : order) hider.add(grids[k], (uint64_t{k} << 32) + 5);
+  if (farthest) hider.farthest_opaque_depths(*farthest);
+  hider.resolve();
+  std::vector<float> out;
+  for (int y = 0; y < 4; ++y) {
+    for (int x = 0; x < 6; ++x) {
+      for (int s = 0; s < 4; ++s) {
+        const float* r = hider.resolved(x, y, s);
+        out.insert(out.end(), r, r + 7);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace tie_order
+
+TEST(Compositing, EqualDepthsGoToTheLowerSequenceWhateverTheOrderOfAdding) {
+  std::vector<size_t> order = {0, 1, 2, 3, 4};
+  const std::vector<float> want = tie_order::resolve_in(order, nullptr);
+  // Where the red and green rectangles overlap (pixel 2, 2) red's lower sequence wins.
+  EXPECT_EQ(want[(2 * 6 + 2) * 4 * 7 + color + 1], 0.0f);
+  EXPECT_GT(want[(2 * 6 + 2) * 4 * 7 + color + 0], 0.0f);
+  int permutations = 0;
+  while (std::next_permutation(order.begin(), order.end())) {
+    ASSERT_EQ(tie_order::resolve_in(order, nullptr), want) << "permutation " << permutations;
+    ++permutations;
+  }
+  EXPECT_EQ(permutations, 119);
+}
+
+TEST(Compositing, FarthestOpaqueDepthsPerPixel) {
+  std::vector<float> farthest;
+  tie_order::resolve_in({0, 1, 2, 3, 4}, &farthest);
+  ASSERT_EQ(farthest.size(), 24u);
+  // Every pixel is covered by an opaque rectangle at 7, and (4, 1) by the one at 3 in front.
+  for (int y = 0; y < 4; ++y) {
+    for (int x = 0; x < 6; ++x) {
+      // (Interpolated across each micropolygon: level to within rounding.)
+      EXPECT_FLOAT_EQ(farthest[static_cast<size_t>(y * 6 + x)], x == 4 && y == 1 ? 3.0f : 7.0f)
+          << x << "," << y;
+    }
+  }
+  // Only the green rectangle: column 0 is uncovered, so it has no opaque depth.
+  reyes::HiderSettings hs;
+  const reyes::SamplePattern pattern(2, 2, true, 11);
+  reyes::BucketHider hider(hs, pattern, reyes::PixelRect{0, 0, 6, 4});
+  hider.farthest_opaque_depths(farthest);
+  EXPECT_EQ(farthest, std::vector<float>(24, INFINITY));  // nothing added yet
+  hider.add(tie_order::level_grids()[1], 0);
+  hider.farthest_opaque_depths(farthest);
+  EXPECT_EQ(farthest[0], INFINITY);
+  EXPECT_EQ(farthest[6], INFINITY);
+  EXPECT_FLOAT_EQ(farthest[2], 7.0f);
+}

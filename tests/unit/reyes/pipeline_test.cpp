@@ -229,6 +229,8 @@ TEST(Pipeline, MatchesTheAllAtOnceRenderIncludingTies) {
   EXPECT_EQ(got.stats.micropolygons, ref.stats.micropolygons);
   ASSERT_EQ(got.pixels.size(), ref.pixels.size());
   EXPECT_EQ(got.pixels, ref.pixels);
+  // Culling drops only what the hider would have hidden, so the ties come out the same too.
+  EXPECT_EQ(run_pipeline(busy_scene(), 2, true).pixels, ref.pixels);
   // Messages come back in primitive order, then depth-first split order, as refine made them.
   ASSERT_EQ(got.messages.size(), ref.messages.size());
   for (size_t i = 0; i < got.messages.size(); ++i) {
@@ -260,9 +262,14 @@ TEST(Pipeline, OcclusionCullsHiddenPrimitivesWithoutChangingPixels) {
   EXPECT_GT(with.stats.occlusion_culled, 0u);
   EXPECT_LT(with.stats.grids, without.stats.grids);
   EXPECT_EQ(without.stats.occlusion_culled, 0u);
-  // Nothing hidden is culled when the front is transparent.
+  // A transparent wall hides nothing: only the large rectangle's pieces behind the opaque small
+  // ones can go (per pixel), and the pixels still equal the render without culling.
   scene[0].opacity = 0.5f;
-  EXPECT_EQ(run_pipeline(scene, 2, true, 64, 48, 0.25f).stats.occlusion_culled, 0u);
+  const Result see_through = run_pipeline(scene, 2, true, 64, 48, 0.25f);
+  EXPECT_EQ(see_through.pixels, run_pipeline(scene, 2, false, 64, 48, 0.25f).pixels);
+  EXPECT_GT(see_through.stats.grids, with.stats.grids);
+  EXPECT_LT(see_through.stats.grids, without.stats.grids);
+  EXPECT_GT(see_through.stats.occlusion_culled, 0u);
 }
 
 TEST(Pipeline, LiveGridsStayNearOneBucketRow) {
