@@ -298,9 +298,11 @@ class Run {
       added_since_snap_ = false;
       phase_ = Phase::refine;
       if (frontier_ + 1 < total_) ahead_ = make_front(frontier_ + 1);
+      retire_fronts();
       return;
     }
     phase_ = Phase::idle;
+    retire_fronts();
   }
 
   // With the lock held, whenever the frontier's state changed: takes the depth snapshots that
@@ -342,7 +344,6 @@ class Run {
         cur_->closed = true;
         cur_ = nullptr;
         ++frontier_;
-        retire_fronts();
         open_next();
         continue;
       }

@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "geom/geometry.h"
@@ -116,6 +118,8 @@ struct Result {
   reyes::PipelineStats stats;
   std::vector<std::string> messages;
   std::string printed;
+  std::map<std::pair<int, int>, int> finished;  // on_done calls per bucket (its pixels' corner)
+  int bucket_count = 0;
 };
 
 Result run_pipeline(const std::vector<Shape>& shapes, int threads, bool occlusion, int xres = 64,
@@ -147,8 +151,12 @@ Result run_pipeline(const std::vector<Shape>& shapes, int threads, bool occlusio
   base::CollectingSink sink;
   base::Diagnostics diag(sink, 1u << 20);
   Result r;
-  r.stats = reyes::run_pipeline(items, renderer, ps, shade, {}, diag,
+  const reyes::BucketDone on_done = [&](const reyes::Framebuffer&, const reyes::PixelRect& px) {
+    ++r.finished[{px.x0, px.y0}];
+  };
+  r.stats = reyes::run_pipeline(items, renderer, ps, shade, on_done, diag,
                                 [&](std::string_view t) { r.printed += t; });
+  r.bucket_count = renderer.bucket_count();
   r.pixels.assign(renderer.framebuffer().data.begin(), renderer.framebuffer().data.end());
   for (const base::Diagnostic& d : sink.messages) r.messages.push_back(d.message);
   return r;
@@ -193,6 +201,31 @@ std::vector<Shape> busy_scene() {
       {10.5f, 0.5f, 15.5f, 5.5f, 2, 1, 1, 1, 1},       // opaque, nearest
       {0.25f, 8, 3.75f, 11.75f, 6, 0.5f, 0, 0.5f, 1},  // behind nothing
   };
+}
+
+// Every bucket is hidden and filtered exactly once, whether it had pieces of its own, only grids
+// from earlier buckets, or nothing, and wherever the last pieces are.
+TEST(Pipeline, EveryBucketIsFinishedOnce) {
+  const std::vector<std::vector<Shape>> scenes = {
+      busy_scene(),
+      {{1, 1, 63, 47, 5, 1, 1, 1, 1}},    // one frame-filling piece
+      {{30, 20, 34, 24, 5, 1, 1, 1, 1}},  // one small piece in the middle
+      {{60, 44, 70, 50, 5, 1, 1, 1, 1}},  // only in the last bucket
+      {{-5, -5, 70, 60, 9, 1, 1, 1, 1}, {2, 2, 6, 6, 3, 1, 0, 0, 1}},  // a wall behind
+      {},
+  };
+  for (size_t k = 0; k < scenes.size(); ++k) {
+    for (int threads : {1, 2}) {
+      for (bool occlusion : {true, false}) {
+        const Result r = run_pipeline(scenes[k], threads, occlusion);
+        EXPECT_EQ(static_cast<int>(r.finished.size()), r.bucket_count) << "scene " << k;
+        for (const auto& [corner, calls] : r.finished) {
+          EXPECT_EQ(calls, 1) << "scene " << k << " bucket " << corner.first << ","
+                              << corner.second;
+        }
+      }
+    }
+  }
 }
 
 TEST(Pipeline, NextBucketInFollowsScanOrderInsideTheSpan) {
