@@ -274,12 +274,16 @@ class Run {
   // With the lock held, after the frontier bucket's refinement is complete (or at the start):
   // opens the next bucket that has pieces, queueing the hides of those without. The grids
   // routed to it before are wave 0 of its hider (see advance()). The bucket after it gets its
-  // front at once (ahead_), so that idle workers can add the grids reaching it meanwhile.
+  // buckets after it get their fronts at once (ahead_), so that idle workers can add the grids
+  // reaching them meanwhile.
   void open_next() {
     while (frontier_ < total_) {
       Bucket& b = buckets_[static_cast<size_t>(frontier_)];
       Front* front = nullptr;
-      if (ahead_ && ahead_->bucket == frontier_) front = std::exchange(ahead_, nullptr);
+      if (!ahead_.empty() && ahead_.front()->bucket == frontier_) {
+        front = ahead_.front();
+        ahead_.pop_front();
+      }
       if (b.queue.empty()) {
         if (front) {
           front->closed = true;
@@ -297,7 +301,10 @@ class Run {
       snapped_ = -1;
       added_since_snap_ = false;
       phase_ = Phase::refine;
-      if (frontier_ + 1 < total_) ahead_ = make_front(frontier_ + 1);
+      for (int later = ahead_.empty() ? frontier_ + 1 : ahead_.back()->bucket + 1;
+           later <= frontier_ + kAhead && later < total_; ++later) {
+        ahead_.push_back(make_front(later));
+      }
       retire_fronts();
       return;
     }
@@ -383,16 +390,58 @@ class Run {
     }
   }
 
-  // The front whose queue a worker should add to its hider next (null: none can be): the
-  // frontier's first, as its waves wait for it.
-  Front* drainable() const {
-    if (cur_ && !cur_->busy && !cur_->queue.empty() && cur_->queue.front().wave <= snapped_ + 1)
-      return cur_;
-    for (const std::unique_ptr<Front>& f : fronts_) {
-      if (f->closed && !f->busy && !f->queue.empty()) return f.get();
+  // Whether a worker can add the frontier's queued grids now (its waves wait for them).
+  bool frontier_drainable() const {
+    return cur_ && !cur_->busy && !cur_->queue.empty() && cur_->queue.front().wave <= snapped_ + 1;
+  }
+
+  // A refined bucket's front with grids left to add, or one of a bucket ahead (null: none).
+  Front* background_drainable(bool closed) const {
+    if (closed) {
+      for (const std::unique_ptr<Front>& f : fronts_) {
+        if (f->closed && !f->busy && !f->queue.empty()) return f.get();
+      }
+    } else {
+      for (Front* f : ahead_) {
+        if (!f->busy && !f->queue.empty()) return f;
+      }
     }
-    if (ahead_ && !ahead_->busy && !ahead_->queue.empty()) return ahead_;
     return nullptr;
+  }
+
+  // With the lock held by `lock`: adds the first wave's grids of `front`'s queue to its hider.
+  void drain(Front* front, std::unique_lock<std::mutex>& lock, RenderStats& local) {
+    // A hider is the one thing only one thread can work on. One wave's grids at a time, and
+    // none of the frontier's wave k + 1 before S_k is taken.
+    front->busy = true;
+    ++running_;
+    std::vector<GridRec*> batch;
+    const int wave = front->queue.front().wave;
+    while (!front->queue.empty() && front->queue.front().wave == wave) {
+      batch.push_back(front->queue.front().rec);
+      front->queue.pop_front();
+    }
+    lock.unlock();
+    const auto start = Clock::now();
+    try {
+      for (const GridRec* r : batch) front->hider->add(*r->grid, sequence_of(r->item, r->path));
+    } catch (...) {
+      fail();
+    }
+    for (GridRec* r : batch) {
+      if (r->refs.fetch_sub(1) == 1) {
+        live_bytes_.fetch_sub(r->bytes);
+        delete r;
+      }
+    }
+    local.hide_seconds += std::chrono::duration<double>(Clock::now() - start).count();
+    lock.lock();
+    front->busy = false;
+    if (front == cur_) added_since_snap_ = true;
+    --running_;
+    advance();
+    retire_fronts();
+    cv_.notify_all();
   }
 
   // Whether every sample that piece `p` can reach in the frontier bucket (the pixels its raster
@@ -433,40 +482,18 @@ class Run {
     RenderStats local;
     std::unique_lock<std::mutex> lock(mutex_);
     while (!failure_) {
-      if (Front* front = drainable()) {
-        // A hider is the one thing only one thread can work on: first in line. One wave's
-        // grids at a time, and none of the frontier's wave k + 1 before S_k is taken.
-        front->busy = true;
-        ++running_;
-        std::vector<GridRec*> batch;
-        const int wave = front->queue.front().wave;
-        while (!front->queue.empty() && front->queue.front().wave == wave) {
-          batch.push_back(front->queue.front().rec);
-          front->queue.pop_front();
-        }
-        lock.unlock();
-        const auto start = Clock::now();
-        try {
-          for (const GridRec* r : batch) {
-            front->hider->add(*r->grid, sequence_of(r->item, r->path));
-          }
-        } catch (...) {
-          fail();
-        }
-        for (GridRec* r : batch) {
-          if (r->refs.fetch_sub(1) == 1) {
-            live_bytes_.fetch_sub(r->bytes);
-            delete r;
-          }
-        }
-        local.hide_seconds += std::chrono::duration<double>(Clock::now() - start).count();
-        lock.lock();
-        front->busy = false;
-        if (front == cur_) added_since_snap_ = true;
-        --running_;
-        advance();
-        retire_fronts();
-        cv_.notify_all();
+      // The frontier's hider and its waves first (every other bucket waits for them), then
+      // what is behind it and what is ahead: hides queue up only so far.
+      if (frontier_drainable()) {
+        drain(cur_, lock, local);
+        continue;
+      }
+      if (hides_.size() < kMaxHides && phase_ == Phase::refine && !ready_.empty()) {
+        refine(lock);
+        continue;
+      }
+      if (Front* front = background_drainable(true)) {
+        drain(front, lock, local);
         continue;
       }
       if (!hides_.empty()) {
@@ -492,34 +519,43 @@ class Run {
         continue;
       }
       if (phase_ == Phase::refine && !ready_.empty()) {
-        Piece p = std::move(ready_.front());
-        ready_.pop_front();
-        ++running_;
-        const int f = frontier_;
-        const std::vector<float>* depths = wave_depths_;
-        const PixelRect region = cur_->hider->region();
-        lock.unlock();
-        StepResult r;
-        const auto start = Clock::now();
-        try {
-          step(std::move(p), f, depths, region, r);
-        } catch (...) {
-          fail();
-        }
-        const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-        lock.lock();
-        --running_;
-        --refining_;
-        stats_.refine_seconds += seconds;
-        merge(std::move(r));
-        advance();
-        cv_.notify_all();
+        refine(lock);
+        continue;
+      }
+      if (Front* front = background_drainable(false)) {
+        drain(front, lock, local);
         continue;
       }
       if (phase_ == Phase::idle && running_ == 0) break;
       cv_.wait(lock);
     }
     renderer_.merge_stats(local);
+    cv_.notify_all();
+  }
+
+  // With the lock held by `lock`: takes the next piece of the current wave and refines it.
+  void refine(std::unique_lock<std::mutex>& lock) {
+    Piece p = std::move(ready_.front());
+    ready_.pop_front();
+    ++running_;
+    const int f = frontier_;
+    const std::vector<float>* depths = wave_depths_;
+    const PixelRect region = cur_->hider->region();
+    lock.unlock();
+    StepResult r;
+    const auto start = Clock::now();
+    try {
+      step(std::move(p), f, depths, region, r);
+    } catch (...) {
+      fail();
+    }
+    const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    lock.lock();
+    --running_;
+    --refining_;
+    stats_.refine_seconds += seconds;
+    merge(std::move(r));
+    advance();
     cv_.notify_all();
   }
 
@@ -654,8 +690,8 @@ class Run {
           // hider gets the grid from its queue.
           const int b = by * buckets_x_ + bx;
           if (b <= frontier_) continue;
-          if (ahead_ && b == ahead_->bucket) {
-            ahead_->queue.push_back({0, rec.get()});
+          if (b - frontier_ <= static_cast<int>(ahead_.size())) {
+            ahead_[static_cast<size_t>(b - frontier_ - 1)]->queue.push_back({0, rec.get()});
           } else {
             buckets_[static_cast<size_t>(b)].grids.push_back(rec.get());
           }
@@ -712,7 +748,10 @@ class Run {
   int running_ = 0;             // tasks being run
   std::vector<std::unique_ptr<Front>> fronts_;  // in bucket order
   Front* cur_ = nullptr;                        // the frontier bucket's (in fronts_)
-  Front* ahead_ = nullptr;                      // the next bucket's (in fronts_)
+  // The fronts of buckets frontier_ + 1 … frontier_ + kAhead (in fronts_), in order.
+  static constexpr int kAhead = 2;
+  static constexpr size_t kMaxHides = 8;  // finished buckets waiting before refining yields
+  std::deque<Front*> ahead_;
   // The frontier's waves and the snapshots of its hider's depths (occlusion culling).
   int wave_ = 0;      // the frontier's wave being refined, or the last one
   int snapped_ = -1;  // the last wave k whose snapshot S_k was taken (advance())
