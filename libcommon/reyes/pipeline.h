@@ -1,20 +1,23 @@
 // The Reyes pipeline of one frame, bucket by bucket (the book's section 2.3): every primitive
 // waits in the first bucket (scan order) its raster bound touches; buckets come up in scan
 // order, and a bucket's primitives are then bound, split (pieces are re-bucketed), diced and
-// shaded, on every worker thread; a bucket is hidden and filtered as soon as no earlier bucket
-// can still send it anything, and a grid is freed after its last bucket. Memory therefore
-// stays near the grids of one bucket row, not the whole image's.
+// shaded, on every worker thread. The bucket being refined and the next two have hiders of
+// their own, which grids are added to as they are shaded (one worker per hider at a time); a
+// bucket is resolved and filtered once nothing can send it anything more, and a grid is freed
+// after its last bucket. Memory therefore stays near the grids of one bucket row, not the
+// whole image's.
 //
-// Occlusion culling: a bucket's pieces are refined in waves, nearest first. Before a wave, when
-// cheap necessary tests say it may pay, the grids already routed to the bucket are hidden;
-// when they cover every sample with opaque surfaces, a piece whose bound lies entirely behind
-// the farthest of those depths contributes nothing there and moves on to the next bucket of
-// its bound (culled when there is none) without being diced or shaded.
+// Occlusion culling: a bucket's pieces are refined in waves, nearest first. Each wave is
+// tested against the farthest opaque depth, per pixel, of every grid the earlier waves (and
+// earlier buckets) sent to the bucket: a piece whose bound lies behind it at every pixel its
+// raster box overlaps contributes nothing there and moves on to the next bucket of its bound
+// (culled when there is none) without being diced or shaded.
 //
-// Deterministic: a grid's shading seed and its place among a bucket's grids (which decides
-// ties in the hider) come from its primitive's index and its split path, never from thread
-// timing; run-time messages and printf output are replayed in that same order after the
-// frame. The same scene gives the same pixels and counts for any thread count.
+// Deterministic: a grid's shading seed and its hider sequence (which decides exact depth ties
+// whatever order the grids are added in) come from its primitive's index and its split path,
+// never from thread timing, and each wave is tested against a fixed set of grids; run-time
+// messages and printf output are replayed in that same order after the frame. The same scene
+// gives the same pixels and counts for any thread count.
 #pragma once
 
 #include <cstdint>
@@ -63,11 +66,11 @@ struct PipelineStats {
   uint64_t occlusion_culled = 0;     // pieces dropped unshaded: hidden in every bucket they touch
   uint64_t occlusion_forwarded = 0;  // times a hidden piece moved on to its next bucket
   uint64_t occlusion_culled_grids = 0;  // shaded grids of such pieces reaching only those buckets
-  uint64_t occlusion_tests = 0;         // buckets whose early grids were hidden for the test
+  uint64_t occlusion_tests = 0;         // depth snapshots taken for the waves' tests
   uint64_t late_grids = 0;       // grids reaching only buckets already hidden (bounds too small)
   size_t peak_grid_bytes = 0;    // the most memory the live shaded grids held at once
   size_t total_grid_bytes = 0;   // the memory of every shaded grid (all alive at once = this)
-  double occlusion_seconds = 0;  // thread seconds of the occlusion hides
+  double occlusion_seconds = 0;  // thread seconds of taking the snapshots
   double refine_seconds = 0;     // thread seconds of bounding, splitting, dicing and shading
 };
 

@@ -46,7 +46,7 @@ struct FrameStats {
   uint64_t occlusion_culled = 0;        // pieces culled unshaded: hidden in every bucket they touch
   uint64_t occlusion_forwarded = 0;     // times a hidden piece skipped a bucket
   uint64_t occlusion_culled_grids = 0;  // grids of such pieces that reached only those buckets
-  uint64_t occlusion_tests = 0;         // buckets whose early grids were hidden for the test
+  uint64_t occlusion_tests = 0;         // depth snapshots taken for the waves' tests
   uint64_t late_grids = 0;              // grids or pieces reaching only buckets already hidden
   size_t peak_grid_bytes = 0;           // the most memory live shaded grids held at once
   size_t total_grid_bytes = 0;          // the memory of all shaded grids together
