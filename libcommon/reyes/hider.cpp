@@ -942,16 +942,23 @@ void BucketHider::farthest_opaque_depths(std::vector<float>& out) const {
   if (!prepared_) return;
   const int xs = pattern_.xsamples();
   const int ys = pattern_.ysamples();
+  const size_t sub_w = static_cast<size_t>(sub_w_);
+  // Per pixel row: the sub-cell rows' elementwise maximum first (vectorisable), then each
+  // pixel's xs columns of it.
+  std::vector<float> columns(sub_w);
   for (int py = 0; py < h; ++py) {
+    const float* d = depth_.data() + static_cast<size_t>(py * ys) * sub_w;
+    std::copy(d, d + sub_w, columns.begin());
+    for (int sj = 1; sj < ys; ++sj) {
+      d += sub_w;
+      for (size_t k = 0; k < sub_w; ++k) columns[k] = std::max(columns[k], d[k]);
+    }
+    float* o = out.data() + static_cast<size_t>(py) * static_cast<size_t>(w);
     for (int px = 0; px < w; ++px) {
-      float farthest = -INFINITY;
-      for (int sj = 0; sj < ys; ++sj) {
-        const float* d = depth_.data() +
-                         static_cast<size_t>(py * ys + sj) * static_cast<size_t>(sub_w_) +
-                         static_cast<size_t>(px * xs);
-        for (int si = 0; si < xs; ++si) farthest = std::max(farthest, d[si]);
-      }
-      out[static_cast<size_t>(py) * static_cast<size_t>(w) + static_cast<size_t>(px)] = farthest;
+      const float* c = columns.data() + static_cast<size_t>(px * xs);
+      float farthest = c[0];
+      for (int si = 1; si < xs; ++si) farthest = std::max(farthest, c[si]);
+      o[px] = farthest;
     }
   }
 }
