@@ -273,9 +273,9 @@ class Run {
 
   // With the lock held, after the frontier bucket's refinement is complete (or at the start):
   // opens the next bucket that has pieces, queueing the hides of those without. The grids
-  // routed to it before are wave 0 of its hider (see advance()). The bucket after it gets its
-  // buckets after it get their fronts at once (ahead_), so that idle workers can add the grids
-  // reaching them meanwhile.
+  // routed to it before are wave 0 of its hider (see advance()). The kAhead buckets after it
+  // get their fronts at once (ahead_), so that idle workers can add the grids reaching them
+  // meanwhile.
   void open_next() {
     while (frontier_ < total_) {
       Bucket& b = buckets_[static_cast<size_t>(frontier_)];
@@ -322,14 +322,14 @@ class Run {
   // Snapshot S_k is the hider's farthest opaque depths after exactly the grids of waves ≤ k
   // (the hider's result does not depend on the order they were added in); wave w is tested
   // against S_(w−1), a fixed set whatever the threads did. While a wave is refined, one thread
-  // adds its grids as they come; workers with nothing else to do add those of the next bucket
-  // (ahead_) and of refined buckets.
+  // at a time adds its grids as they come; workers with nothing else to do add those of the
+  // buckets ahead (ahead_) and of refined buckets.
   void advance() {
     while (phase_ == Phase::refine) {
       const bool wave_closed = refining_ == 0 && ready_.empty();
       const int closed = wave_closed ? wave_ : wave_ - 1;
-      // S_k is due once wave k is closed and its last grid is in the hider; the drain takes
-      // no grid of a later wave before that (see work()).
+      // S_k is due once wave k is closed and its last grid is in the hider; drain() takes no
+      // grid of a later wave before that.
       while (snapped_ < closed && !cur_->busy &&
              (cur_->queue.empty() || cur_->queue.front().wave > snapped_ + 1)) {
         ++snapped_;
@@ -355,7 +355,7 @@ class Run {
         continue;
       }
       const int next = wave_ + 1;
-      const int tested_against = next - 1;
+      const int tested_against = wave_;
       if (snapped_ < tested_against) return;
       std::sort(pending_.begin(), pending_.end(), [](const Piece& a, const Piece& b) {
         if (a.zmin != b.zmin) return a.zmin < b.zmin;
