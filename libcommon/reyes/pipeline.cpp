@@ -328,9 +328,10 @@ class Run {
     while (phase_ == Phase::refine) {
       const bool wave_closed = refining_ == 0 && ready_.empty();
       const int closed = wave_closed ? wave_ : wave_ - 1;
-      // S_k is due once wave k is closed and its last grid is in the hider; drain() takes no
-      // grid of a later wave before that.
-      while (snapped_ < closed && !cur_->busy &&
+      // S_k is due once wave k is closed and its last grid is in the hider (drain() takes no
+      // grid of a later wave before that), and only when a wave k + 1 will test against it:
+      // whether the last one is taken must not depend on how soon the drain ends.
+      while (snapped_ < closed && (snapped_ + 1 < wave_ || !pending_.empty()) && !cur_->busy &&
              (cur_->queue.empty() || cur_->queue.front().wave > snapped_ + 1)) {
         ++snapped_;
         if (!settings_.occlusion_culling) continue;

@@ -249,6 +249,9 @@ TEST(Pipeline, SamePixelsCountsAndMessagesForAnyThreadCount) {
     EXPECT_EQ(n.stats.grids, one.stats.grids);
     EXPECT_EQ(n.stats.splits, one.stats.splits);
     EXPECT_EQ(n.stats.occlusion_culled, one.stats.occlusion_culled);
+    EXPECT_EQ(n.stats.occlusion_forwarded, one.stats.occlusion_forwarded);
+    EXPECT_EQ(n.stats.occlusion_tests, one.stats.occlusion_tests);
+    EXPECT_EQ(n.stats.shaded_points, one.stats.shaded_points);
     EXPECT_EQ(n.messages, one.messages);
     EXPECT_EQ(n.printed, one.printed);
   }
