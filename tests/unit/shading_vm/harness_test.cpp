@@ -2,6 +2,7 @@
 // does: the spec's section 7 cases T-6, T-7, T-9, T-10, T-14, T-39 and T-53, with expected
 // values computed here from the formulas of shading.md 2.5 and 3.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -47,10 +48,10 @@ Outcome harness(const std::string& source, const std::string& rib, const std::st
   setup.width = w;
   setup.height = h;
   setup.rib = rib;
+  // Unique per process: ctest runs the tests of this file as concurrent processes (gtest's
+  // random_seed() is time-based and did collide between two of them).
   const fs::path file =
-      fs::temp_directory_path() /
-      ("vm_harness_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-       out + ".exr");
+      fs::temp_directory_path() / ("vm_harness_" + std::to_string(::getpid()) + "_" + out + ".exr");
   if (!out.empty()) setup.outputs.emplace_back(out, file.string());
   setup.images = &image::direct_backend();
   shading::front::ShaderLibrary library;
@@ -163,7 +164,8 @@ TEST(VmHarness, T39IlluminanceCategories) {
     const std::string surf = std::string("surface cats() { color C = 0; illuminance(\"") +
                              c.category + "\", P) { C += Cl; } Ci = C; }";
     // The lights are compiled from files on the search path of the loader: write them.
-    const fs::path dir = fs::temp_directory_path() / "vm_harness_lights";
+    const fs::path dir =
+        fs::temp_directory_path() / ("vm_harness_lights_" + std::to_string(::getpid()));
     fs::create_directories(dir);
     {
       std::FILE* f = std::fopen((dir / "catlight.sl").c_str(), "w");
@@ -196,11 +198,13 @@ TEST(VmHarness, T39IlluminanceCategories) {
     // "other" (7) passes "-key" and "" as well.
     const float other = std::string(c.category) == "key" ? 0.0f : 7.0f;
     EXPECT_NEAR(px[0], c.expect + other, 1e-5f) << c.category;
+    fs::remove_all(dir);
   }
 }
 
 TEST(VmHarness, NondiffuseLightAddsNothingToDiffuse) {
-  const fs::path dir = fs::temp_directory_path() / "vm_harness_lights2";
+  const fs::path dir =
+      fs::temp_directory_path() / ("vm_harness_lights2_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::FILE* f = std::fopen((dir / "ndlight.sl").c_str(), "w");
   ASSERT_NE(f, nullptr);
@@ -231,6 +235,7 @@ TEST(VmHarness, NondiffuseLightAddsNothingToDiffuse) {
   const auto px = image::read(out.string()).pixels;
   ASSERT_EQ(px.size(), 3u);
   EXPECT_NEAR(px[0], 0.25f, 1e-6f);
+  fs::remove_all(dir);
 }
 
 TEST(VmHarness, T53LightReadsTheSurfacesParameter) {
