@@ -20,13 +20,10 @@ namespace reyes {
 
 namespace {
 
-// bound_span, the area of the bound's raster box inside the sample region, and the box itself
-// when there is one (left empty when the bound crosses the eye plane or projects badly).
-std::optional<BucketSpan> span_and_area(const Imath::Box3f& bound, const geom::DiceContext& ctx,
-                                        const BucketRenderer& renderer, double* area,
-                                        Imath::Box2f* box = nullptr) {
-  const PixelRect region = renderer.sample_region();
-  *area = static_cast<double>(region.width()) * region.height();
+// bound_span, and the bound's raster box when there is one (left empty when the bound crosses
+// the eye plane or projects badly).
+std::optional<BucketSpan> span_and_box(const Imath::Box3f& bound, const geom::DiceContext& ctx,
+                                       const BucketRenderer& renderer, Imath::Box2f* box) {
   if (box) box->makeEmpty();
   if (renderer.bucket_count() == 0 || bound.isEmpty()) return std::nullopt;
   const BucketSpan all{0, 0, renderer.buckets_x() - 1, renderer.buckets_y() - 1};
@@ -46,9 +43,6 @@ std::optional<BucketSpan> span_and_area(const Imath::Box3f& bound, const geom::D
     miny = std::min(miny, y);
     maxy = std::max(maxy, y);
   }
-  const double w = std::min<double>(maxx, region.x1) - std::max<double>(minx, region.x0);
-  const double h = std::min<double>(maxy, region.y1) - std::max<double>(miny, region.y0);
-  *area = w > 0 && h > 0 ? w * h : 0;
   if (box) *box = Imath::Box2f({minx, miny}, {maxx, maxy});
   return renderer.span_of(minx, miny, maxx, maxy);
 }
@@ -57,8 +51,7 @@ std::optional<BucketSpan> span_and_area(const Imath::Box3f& bound, const geom::D
 
 std::optional<BucketSpan> bound_span(const Imath::Box3f& bound, const geom::DiceContext& ctx,
                                      const BucketRenderer& renderer) {
-  double area = 0;
-  return span_and_area(bound, ctx, renderer, &area);
+  return span_and_box(bound, ctx, renderer, nullptr);
 }
 
 int next_bucket_in(const BucketSpan& span, int buckets_x, int from) {
@@ -95,7 +88,6 @@ struct Piece {
   std::optional<BucketSpan> span;
   float zmin = 0;
   float zmax = 0;
-  double work = 0;         // estimated micropolygons: raster box area / shading rate
   Imath::Box2f box;        // raster box of the bound (empty: unknown, never occlusion-tested)
   bool forwarded = false;  // it (or a parent) skipped a bucket where it was hidden
 };
@@ -115,14 +107,12 @@ struct GridRec {
   bool in_front = false;   // reaches the frontier bucket it was made in
 };
 
-// Fills a piece's span, nearest z and work estimate from its bound (p.prim->bound()).
+// Fills a piece's span, raster box and depth range from its bound (p.prim->bound()).
 void locate(Piece& p, const Imath::Box3f& bound, const geom::DiceContext& ctx,
             const BucketRenderer& renderer) {
-  double area = 0;
-  p.span = span_and_area(bound, ctx, renderer, &area, &p.box);
+  p.span = span_and_box(bound, ctx, renderer, &p.box);
   p.zmin = bound.min.z;
   p.zmax = bound.max.z;
-  p.work = area / std::max(ctx.shading_rate, 1e-6f);
 }
 
 bool rec_less(const GridRec* a, const GridRec* b) {
