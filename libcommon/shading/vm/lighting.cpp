@@ -47,6 +47,14 @@ void zero_result(const builtins::CallContext& ctx, const builtins::Value& result
 
 enum LobeKind { kDiffuse, kSpecular, kPhong };
 
+// r += (w · f) · Cl, the light's contribution at one point.
+inline void accumulate(float* r, const float* cl, float w, float f) {
+  const float k = w * f;
+  r[0] += k * cl[0];
+  r[1] += k * cl[1];
+  r[2] += k * cl[2];
+}
+
 }  // namespace
 
 void Machine::ambient(builtins::CallContext& ctx, const builtins::Value& result) {
@@ -100,12 +108,7 @@ void add_light(const builtins::CallContext& ctx, const builtins::Value& result,
       const float R[3] = {-Vn[0] + 2 * d * Nn[0], -Vn[1] + 2 * d * Nn[1], -Vn[2] + 2 * d * Nn[2]};
       f = std::pow(std::max(0.0f, dot3(R, Ln)), p);
     }
-    const float* cl = ls.Cl + 3 * i;
-    float* r = result.at(i);
-    const float k = w * f;
-    r[0] += k * cl[0];
-    r[1] += k * cl[1];
-    r[2] += k * cl[2];
+    accumulate(result.at(i), ls.Cl + 3 * i, w, f);
   }
 }
 
@@ -161,13 +164,7 @@ void add_specular(const builtins::CallContext& ctx, const builtins::Value& resul
     if ((ctx.mask != nullptr && !ctx.mask[i]) || !ls.lit[i]) continue;
     if (cosines[i] < 0.0f) continue;  // outside the PI/2 cone about N
     const float b = bases[i];
-    const float f = b < below ? 0.0f : std::pow(b, exponent);
-    const float* cl = ls.Cl + 3 * i;
-    float* r = result.at(i);
-    const float k = w * f;
-    r[0] += k * cl[0];
-    r[1] += k * cl[1];
-    r[2] += k * cl[2];
+    accumulate(result.at(i), ls.Cl + 3 * i, w, b < below ? 0.0f : std::pow(b, exponent));
   }
 }
 
@@ -183,6 +180,8 @@ void add_diffuse_everywhere(int n, float* __restrict r, const LightSample& ls,
     const float* Nn = nn + 3 * i;
     const float cosine = Ln[0] * Nn[0] + Ln[1] * Nn[1] + Ln[2] * Nn[2];
     const bool on = (lit[i] != 0) & !(cosine < 0.0f);  // & : no branch
+    // Written out rather than shared with add_specular's loop: through an inline helper GCC
+    // 12 versions this loop for aliasing instead of vectorizing it outright.
     const float k = w * cosine;
     const float r0 = r[3 * i] + k * cl[3 * i];
     const float r1 = r[3 * i + 1] + k * cl[3 * i + 1];
