@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "shading/front/compiler.h"
 #include "shading/vm/grid_runner.h"
@@ -39,22 +40,29 @@ TEST(VmLighting, PowIsZeroBelowTheSpecularBound) {
   EXPECT_EQ(vm::specular_zero_below(std::numeric_limits<float>::quiet_NaN()), 0.0f);
 }
 
+// Shader instances compiled from source, with the services and diagnostics they run with.
+struct Shaders {
+  base::CollectingSink sink;
+  base::Diagnostics diag{sink};
+  Services services;
+
+  std::unique_ptr<vm::Instance> make(const char* source) {
+    auto program = front::compile_string(source, "t.sl", {}, diag);
+    EXPECT_TRUE(program);
+    auto shader = std::make_shared<const vm::Shader>(program, diag);
+    return vm::instantiate(shader, {}, Imath::M44f(), &services, diag, {});
+  }
+};
+
 float dot3(const float* a, const float* b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
 TEST(VmLighting, SpecularEqualsThePowerFormulaBitForBit) {
-  base::CollectingSink sink;
-  base::Diagnostics diag{sink};
-  Services services;
-  auto make = [&](const char* source) {
-    auto program = front::compile_string(source, "t.sl", {}, diag);
-    EXPECT_TRUE(program);
-    auto shader = std::make_shared<const vm::Shader>(program, diag);
-    return vm::instantiate(shader, {}, Imath::M44f(), &services, diag, {});
-  };
-  auto surface = make("surface s(float r = 0.1) { Ci = specular(N, vector(0, 0, -1), r); }");
-  auto light = make("light a() { solar(vector(0, 0, 1), 0) { Cl = 1; } }");
+  Shaders shaders;
+  auto surface =
+      shaders.make("surface s(float r = 0.1) { Ci = specular(N, vector(0, 0, -1), r); }");
+  auto light = shaders.make("light a() { solar(vector(0, 0, 1), 0) { Cl = 1; } }");
   ASSERT_TRUE(surface && light);
   vm::ShaderSet set;
   set.surface = surface.get();
@@ -71,8 +79,8 @@ TEST(VmLighting, SpecularEqualsThePowerFormulaBitForBit) {
   }
   vm::GridRunner runner(set, kN, 1);
   vm::RunOptions o;
-  o.services = &services;
-  o.diagnostics = &diag;
+  o.services = &shaders.services;
+  o.diagnostics = &shaders.diag;
   ASSERT_TRUE(runner.run(g, o));
   const float e = 8.0f / 0.1f;
   const float below = vm::specular_zero_below(e);
@@ -100,22 +108,15 @@ TEST(VmLighting, SpecularEqualsThePowerFormulaBitForBit) {
 TEST(VmLighting, WholeGridSumsEqualThoseOfSomePoints) {
   // diffuse() and specular() with every point running (branch-free loops) and with half of
   // them (point by point) give the same floats; two lights, one reaching only part of the grid.
-  base::CollectingSink sink;
-  base::Diagnostics diag{sink};
-  Services services;
-  auto make = [&](const char* source) {
-    auto program = front::compile_string(source, "t.sl", {}, diag);
-    EXPECT_TRUE(program);
-    auto shader = std::make_shared<const vm::Shader>(program, diag);
-    return vm::instantiate(shader, {}, Imath::M44f(), &services, diag, {});
-  };
-  auto surface = make(
+  Shaders shaders;
+  auto surface = shaders.make(
       "surface s(float r = 0.2) { vector V = -normalize(I);"
       " color a = diffuse(N) + specular(N, V, r); color b = 0;"
       " if (u > 0.5) b = diffuse(N) + specular(N, V, r); Ci = a; Oi = b; }");
-  auto near = make("light a() { solar(vector(0.3, -0.2, 1), 0) { Cl = color(1, 0.5, 0.25); } }");
-  auto cone =
-      make("light c() { illuminate(point(0, 0, -1), vector(0, 0, 1), 0.6) { Cl = 3 / (L . L); } }");
+  auto near =
+      shaders.make("light a() { solar(vector(0.3, -0.2, 1), 0) { Cl = color(1, 0.5, 0.25); } }");
+  auto cone = shaders.make(
+      "light c() { illuminate(point(0, 0, -1), vector(0, 0, 1), 0.6) { Cl = 3 / (L . L); } }");
   ASSERT_TRUE(surface && near && cone);
   vm::ShaderSet set;
   set.surface = surface.get();
@@ -130,8 +131,8 @@ TEST(VmLighting, WholeGridSumsEqualThoseOfSomePoints) {
   }
   vm::GridRunner runner(set, kW, kH);
   vm::RunOptions o;
-  o.services = &services;
-  o.diagnostics = &diag;
+  o.services = &shaders.services;
+  o.diagnostics = &shaders.diag;
   ASSERT_TRUE(runner.run(g, o));
   int compared = 0, lit = 0;
   for (int k = 0; k < kW * kH; ++k) {
