@@ -160,6 +160,35 @@ void BucketRenderer::build_weights() {
     lowest += m;
   }
   empty_is_zero_ = weights_finite_ && lowest >= 1e-6;
+
+  // The sub-cell columns (rows) any weight list reaches, counted from the first of the pixel
+  // filtered: at least the pixel's own, whose samples give its depth. Those beyond, at each
+  // edge of a bucket's margin, are trimmed from its hider.
+  const int xs = pattern_.xsamples();
+  const int ys = pattern_.ysamples();
+  int col_lo = 0, col_hi = xs - 1, row_lo = 0, row_hi = ys - 1;
+  for (int pt = 0; pt < pattern_.pattern_count(); ++pt) {
+    for (int oy = -margin_y_; oy <= margin_y_; ++oy) {
+      for (int ox = -margin_x_; ox <= margin_x_; ++ox) {
+        const std::vector<WeightEntry>& list =
+            weights_[static_cast<size_t>(pt) * static_cast<size_t>(offsets) +
+                     static_cast<size_t>((oy + margin_y_) * ox_count + (ox + margin_x_))];
+        for (const WeightEntry& e : list) {
+          const int s = static_cast<int>(e.offset / static_cast<uint32_t>(framebuffer_.channels));
+          const int col = ox * xs + s % xs;
+          const int row = oy * ys + s / xs;
+          col_lo = std::min(col_lo, col);
+          col_hi = std::max(col_hi, col);
+          row_lo = std::min(row_lo, row);
+          row_hi = std::max(row_hi, row);
+        }
+      }
+    }
+  }
+  trim_.left = margin_x_ * xs + col_lo;
+  trim_.right = (margin_x_ + 1) * xs - 1 - col_hi;
+  trim_.top = margin_y_ * ys + row_lo;
+  trim_.bottom = (margin_y_ + 1) * ys - 1 - row_hi;
 }
 
 std::optional<BucketSpan> BucketRenderer::span_of(float minx, float miny, float maxx,
@@ -237,7 +266,7 @@ void BucketRenderer::add_grid(ShadedGrid grid, base::Diagnostics& diagnostics,
 void BucketRenderer::hide_bucket(int bucket, const std::vector<const ShadedGrid*>& grids,
                                  BucketHider& hider, RenderStats& local) const {
   const auto start = std::chrono::steady_clock::now();
-  hider.reset(hider_region(bucket));
+  hider.reset(hider_region(bucket), trim_);
   for (size_t k = 0; k < grids.size(); ++k) hider.add(*grids[k], k);
   local.hide_seconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -147,6 +147,10 @@ class BucketRenderer {
                    RenderStats& local) const;
   // The region a hider of bucket `bucket` covers: its pixels and the filter's margins.
   PixelRect hider_region(int bucket) const;
+  // The sub-cells at the edges of every hider_region() whose samples no pixel of the bucket
+  // filters (beyond the filter's reach) and whose depth no pixel takes: a hider reset with it
+  // gives the bucket the same pixels with less work.
+  const SampleTrim& sample_trim() const { return trim_; }
   // The last step of hide_bucket() for a hider reset to hider_region(bucket) and given the
   // bucket's grids some other way (BucketHider::add in any order, each with its sequence):
   // resolves it and adds its counters to `local`.
@@ -206,6 +210,7 @@ class BucketRenderer {
   // finite: a pixel whose whole neighbourhood is empty filters to exactly +0 in colour,
   // opacity and AOVs.
   bool empty_is_zero_ = false;
+  SampleTrim trim_;  // from the weights (build_weights)
   RenderStats stats_;
   BucketDone on_filtered_;
 };

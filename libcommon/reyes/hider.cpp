@@ -300,8 +300,9 @@ BucketHider::BucketHider(const HiderSettings& settings, const SamplePattern& pat
   reset(region);
 }
 
-void BucketHider::reset(PixelRect region) {
+void BucketHider::reset(PixelRect region, SampleTrim trim) {
   region_ = region;
+  trim_ = trim;
   prepared_ = false;
   fragments_.clear();
   fragment_aovs_.clear();
@@ -413,6 +414,22 @@ void BucketHider::prepare() {
   for (size_t q = col_lo_.size(); q-- > 1;) col_lo_[q - 1] = std::min(col_lo_[q - 1], col_lo_[q]);
   for (size_t q = 1; q < row_hi_.size(); ++q) row_hi_[q] = std::max(row_hi_[q], row_hi_[q - 1]);
   for (size_t q = row_lo_.size(); q-- > 1;) row_lo_[q - 1] = std::min(row_lo_[q - 1], row_lo_[q]);
+  kx_lo_ = std::max(0, trim_.left);
+  kx_hi_ = sub_w_ - 1 - std::max(0, trim_.right);
+  ky_lo_ = std::max(0, trim_.top);
+  ky_hi_ = sub_h_ - 1 - std::max(0, trim_.bottom);
+  if (kx_lo_ > kx_hi_ || ky_lo_ > ky_hi_) {
+    // Nothing left to hide: every bound test below fails.
+    window_x0_ = window_y0_ = INFINITY;
+    window_x1_ = window_y1_ = -INFINITY;
+    return;
+  }
+  // The monotone extents (with their sentinel) give the least x of the columns from kx_lo_ on
+  // and the greatest of those up to kx_hi_.
+  window_x0_ = col_lo_[static_cast<size_t>(kx_lo_) + 1];
+  window_x1_ = col_hi_[static_cast<size_t>(kx_hi_) + 1];
+  window_y0_ = row_lo_[static_cast<size_t>(ky_lo_) + 1];
+  window_y1_ = row_hi_[static_cast<size_t>(ky_hi_) + 1];
 }
 
 template <bool Aovs>
@@ -491,6 +508,12 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint64_t sequence) {
   const float x1f = static_cast<float>(region_.x1);
   const float y0f = static_cast<float>(region_.y0);
   const float y1f = static_cast<float>(region_.y1);
+  // Side codes against the samples left by the trim: a micropolygon wholly beyond them on one
+  // side holds none of them.
+  const float wx0 = window_x0_;
+  const float wx1 = window_x1_;
+  const float wy0 = window_y0_;
+  const float wy1 = window_y1_;
   float* vzw = vertex_z_.data();
   uint8_t* vcw = vertex_code_.data();
   {
@@ -505,9 +528,8 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint64_t sequence) {
       store4(vzw + v, perspective ? one / z : z);
       // x·0 is 0 for a finite x and NaN otherwise: the sum is 0 when all three are finite.
       const i4 finite = (x * zero + y * zero + z * zero) == zero;
-      const i4 c = ((x < splat(x0f)) & left_of) | ((x >= splat(x1f)) & right_of) |
-                   ((y < splat(y0f)) & above) | ((y >= splat(y1f)) & below) |
-                   (~finite & not_finite);
+      const i4 c = ((x < splat(wx0)) & left_of) | ((x > splat(wx1)) & right_of) |
+                   ((y < splat(wy0)) & above) | ((y > splat(wy1)) & below) | (~finite & not_finite);
       for (int l = 0; l < 4; ++l) vcw[v + static_cast<size_t>(l)] = static_cast<uint8_t>(c[l]);
     }
     for (; v < nverts; ++v) {
@@ -516,8 +538,8 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint64_t sequence) {
       const float z = gp[3 * v + 2];
       vzw[v] = perspective ? 1 / z : z;
       const bool finite = std::isfinite(x) && std::isfinite(y) && std::isfinite(z);
-      vcw[v] = static_cast<uint8_t>((x < x0f ? left_of : 0) | (x >= x1f ? right_of : 0) |
-                                    (y < y0f ? above : 0) | (y >= y1f ? below : 0) |
+      vcw[v] = static_cast<uint8_t>((x < wx0 ? left_of : 0) | (x > wx1 ? right_of : 0) |
+                                    (y < wy0 ? above : 0) | (y > wy1 ? below : 0) |
                                     (finite ? 0 : not_finite));
     }
   }
@@ -641,6 +663,10 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint64_t sequence) {
       int sy1 = std::clamp(floor_int((std::clamp(maxy, ry0, ry1) - y0f) * fys), 0, sub_h_ - 1);
       while (row_lo[sy1 + 1] <= maxy) ++sy1;
       while (row_lo[sy1] > maxy) --sy1;
+      sx0 = std::max(sx0, kx_lo_);
+      sx1 = std::min(sx1, kx_hi_);
+      sy0 = std::max(sy0, ky_lo_);
+      sy1 = std::min(sy1, ky_hi_);
       if (sx0 > sx1 || sy0 > sy1) continue;
       // Bow-tie and non-planar quads: two triangles along the (i,j)–(i+1,j+1) diagonal; a
       // sample counts once even where the triangles overlap.
@@ -796,9 +822,10 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint64_t sequence) {
         int ky = sy0;
         int kx = sx0;
         // Lanes of a quarter past sx1 need no mask: their columns' samples all lie beyond
-        // maxx (col_lo_), and fail the bound test. Only a quarter running past the end of
-        // the row (into the next row's samples) does.
-        const bool row_end = sx1 + 3 >= sub_w_;
+        // maxx (col_lo_), and fail the bound test. Only a quarter running past the last
+        // column the trim leaves (into trimmed columns or the next row's samples) does.
+        const int row_stop = kx_hi_ + 1;
+        const bool row_end = sx1 + 3 >= row_stop;
         while (ky <= sy1) {
           // The next quarters in row order (the first exists: ky <= sy1); a missing one
           // reads the NaN padding after the last sample, which fails the bound test.
@@ -822,10 +849,11 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint64_t sequence) {
           const fv y = load_quarters(sample_y, qk);
           iv m = (x >= fminx) & (x <= fmaxx) & (y >= fminy) & (y <= fmaxy);
           if (row_end) {
-            // Lanes past the end of the row hold the next row's samples: left out.
+            // Lanes past the row's last column hold trimmed samples or the next row's: left
+            // out.
             int qn[quarters];
             for (int q = 0; q < quarters; ++q) {
-              qn[q] = qk[q] == padding ? 0 : std::clamp(sub_w_ - qx[q], 0, 4);
+              qn[q] = qk[q] == padding ? 0 : std::clamp(row_stop - qx[q], 0, 4);
             }
             m &= quarter_lanes(qn);
           }
@@ -943,21 +971,28 @@ void BucketHider::farthest_opaque_depths(std::vector<float>& out) const {
   const int xs = pattern_.xsamples();
   const int ys = pattern_.ysamples();
   const size_t sub_w = static_cast<size_t>(sub_w_);
-  // Per pixel row: the sub-cell rows' elementwise maximum first (vectorisable), then each
-  // pixel's xs columns of it.
+  // Per pixel row: the elementwise maximum of its sub-cell rows the trim leaves (vectorisable),
+  // then each pixel's columns of it the trim leaves.
   std::vector<float> columns(sub_w);
   for (int py = 0; py < h; ++py) {
-    const float* d = depth_.data() + static_cast<size_t>(py * ys) * sub_w;
+    float* o = out.data() + static_cast<size_t>(py) * static_cast<size_t>(w);
+    const int r0 = std::max(py * ys, ky_lo_);
+    const int r1 = std::min(py * ys + ys - 1, ky_hi_);
+    if (r0 > r1) {
+      std::fill(o, o + w, -INFINITY);
+      continue;
+    }
+    const float* d = depth_.data() + static_cast<size_t>(r0) * sub_w;
     std::copy(d, d + sub_w, columns.begin());
-    for (int sj = 1; sj < ys; ++sj) {
+    for (int r = r0 + 1; r <= r1; ++r) {
       d += sub_w;
       for (size_t k = 0; k < sub_w; ++k) columns[k] = std::max(columns[k], d[k]);
     }
-    float* o = out.data() + static_cast<size_t>(py) * static_cast<size_t>(w);
     for (int px = 0; px < w; ++px) {
-      const float* c = columns.data() + static_cast<size_t>(px * xs);
-      float farthest = c[0];
-      for (int si = 1; si < xs; ++si) farthest = std::max(farthest, c[si]);
+      const int k0 = std::max(px * xs, kx_lo_);
+      const int k1 = std::min(px * xs + xs - 1, kx_hi_);
+      float farthest = -INFINITY;
+      for (int k = k0; k <= k1; ++k) farthest = std::max(farthest, columns[static_cast<size_t>(k)]);
       o[px] = farthest;
     }
   }

@@ -48,10 +48,11 @@ struct HiderSettings {
 
 // Counters a bucket adds to the render statistics.
 struct HiderStats {
-  uint64_t micropolygons = 0;  // busted, not culled, with a sample of the region in their bound
+  uint64_t micropolygons = 0;  // busted, not culled, with a sample of the region the trim
+                               // leaves in their bound
   uint64_t culled = 0;         // dropped by FaceCull, non-finite or zero-area (among those whose
-                               // bound reaches the bucket's region)
-  uint64_t sample_hits = 0;    // samples found inside a micropolygon
+                               // bound reaches those samples)
+  uint64_t sample_hits = 0;    // samples (of those) found inside a micropolygon
 };
 
 // Layout of a resolved sample: colour, opacity, depth, then the AOV floats in settings order.
@@ -63,6 +64,16 @@ constexpr int depth = 6;    // camera z of the nearest fragment reaching zthresh
 constexpr int aovs = 8;
 }  // namespace sample_layout
 
+// The sub-cell columns and rows at each edge of a hider's region whose samples no output
+// depends on (the part of the filter margin beyond the filter's reach): they are never hidden.
+// All zero: every sample of the region is.
+struct SampleTrim {
+  int left = 0;
+  int right = 0;
+  int top = 0;
+  int bottom = 0;
+};
+
 class BucketHider {
  public:
   // Stores the samples of every pixel in `region` (raster pixels, may extend beyond the frame).
@@ -70,8 +81,10 @@ class BucketHider {
 
   // Starts over on `region`, keeping the allocated storage (one hider serves many buckets).
   // The sample storage is laid out by the first add() after it, so a region no grid is added
-  // to costs almost nothing: resolve() then finds every pixel untouched.
-  void reset(PixelRect region);
+  // to costs almost nothing: resolve() then finds every pixel untouched. Samples in the
+  // sub-cells `trim` cuts off are left empty whatever is added (and never make a pixel
+  // touched); the others get exactly what an untrimmed hider gives them.
+  void reset(PixelRect region, SampleTrim trim = {});
 
   // Busts `grid` into micropolygons and records the fragments it leaves on the region's
   // samples. `sequence` orders fragments at equal depth, the lower first (an opaque fragment
@@ -111,8 +124,9 @@ class BucketHider {
     return prepared_ ? pixel_pattern_[pixel_index(x, y)] : pattern_.pattern_of(x, y);
   }
   // Per pixel of region() (row-major), the farthest of its samples' nearest opaque depths
-  // (+inf when some sample has no opaque fragment yet): whatever is added later and lies
-  // behind it at every sample a pixel's area holds is hidden there.
+  // (+inf when some sample has no opaque fragment yet; samples the trim cuts off do not count,
+  // and a pixel left with none gets −inf once a grid was added): whatever is added later and
+  // lies behind it at every sample of a pixel the trim leaves is hidden there.
   void farthest_opaque_depths(std::vector<float>& out) const;
   const HiderStats& stats() const { return stats_; }
   // The memory the sample and fragment storage held for this region (measured at resolve()).
@@ -149,6 +163,7 @@ class BucketHider {
   const HiderSettings& settings_;
   const SamplePattern& pattern_;
   PixelRect region_;
+  SampleTrim trim_;
   int per_pixel_;
   int aov_floats_;
   int stride_;
@@ -158,6 +173,16 @@ class BucketHider {
   // sub_w_ × sub_h_ array, so that the samples a micropolygon's bound reaches are a rectangle.
   int sub_w_ = 0;
   int sub_h_ = 0;
+  // The sub-cell columns [kx_lo_, kx_hi_] and rows [ky_lo_, ky_hi_] left by the trim, and the
+  // least and greatest x (y) of their samples (set by prepare()).
+  int kx_lo_ = 0;
+  int kx_hi_ = -1;
+  int ky_lo_ = 0;
+  int ky_hi_ = -1;
+  float window_x0_ = 0;
+  float window_x1_ = 0;
+  float window_y0_ = 0;
+  float window_y1_ = 0;
   // Raster positions of the samples (padded by a vector's width for 4-wide loads).
   std::vector<float> sample_x_;
   std::vector<float> sample_y_;

@@ -253,7 +253,7 @@ class Run {
       front->hider = std::move(spare_hiders_.back());
       spare_hiders_.pop_back();
     }
-    front->hider->reset(renderer_.hider_region(bucket));
+    front->hider->reset(renderer_.hider_region(bucket), renderer_.sample_trim());
     std::vector<GridRec*>& grids = buckets_[static_cast<size_t>(bucket)].grids;
     for (GridRec* r : grids) front->queue.push_back({0, r});
     grids.clear();

@@ -282,4 +282,67 @@ TEST(Buckets, OnFilteredSeesFinalPixelsOfEveryBucket) {
   EXPECT_EQ(0, std::memcmp(seen.data(), r.framebuffer().data.data(), seen.size() * sizeof(float)));
 }
 
+TEST(Buckets, TrimmedMarginsGiveThePixelsOfWholeOnes) {
+  // The margin sub-cells beyond every filter's reach are trimmed from the hiders: each bucket
+  // filtered from its trimmed hider (hide_bucket) must equal the same bucket filtered from a
+  // hider of the whole region.
+  struct Case {
+    math::PixelFilter filter;
+    int samples;
+    reyes::SampleTrim expect;
+  };
+  const Case cases[] = {
+      {{math::FilterType::gaussian, 2, 2}, 6, {3, 3, 3, 3}},     // reach 1 px: half the margin
+      {{math::FilterType::catmull_rom, 3, 3}, 3, {0, 0, 0, 0}},  // reach 1.5 px: all of it
+      {{math::FilterType::box, 1, 1}, 4, {0, 0, 0, 0}},          // no margin
+      {{math::FilterType::sinc, 4, 2}, 4, {2, 2, 2, 2}},         // margins 2 and 1
+  };
+  for (const Case& c : cases) {
+    auto s = busy_settings(40);
+    s.filter = c.filter;
+    s.hider.xsamples = c.samples;
+    s.hider.ysamples = c.samples;
+    reyes::BucketRenderer r(s);
+    const reyes::SampleTrim& trim = r.sample_trim();
+    EXPECT_EQ(trim.left, c.expect.left) << c.filter.xwidth;
+    EXPECT_EQ(trim.right, c.expect.right) << c.filter.xwidth;
+    EXPECT_EQ(trim.top, c.expect.top) << c.filter.ywidth;
+    EXPECT_EQ(trim.bottom, c.expect.bottom) << c.filter.ywidth;
+    const std::vector<reyes::ShadedGrid> grids = busy_scene(40);
+    std::vector<const reyes::ShadedGrid*> list;
+    for (const reyes::ShadedGrid& g : grids) list.push_back(&g);
+    reyes::BucketHider hider = r.make_hider();
+    reyes::RenderStats local;
+    const int buckets = 5 * 5;  // 40 × 40 in 8 × 8 buckets
+    int differing = 0;
+    for (int b = 0; b < buckets; ++b) {
+      hider.reset(r.hider_region(b));
+      for (size_t k = 0; k < list.size(); ++k) hider.add(*list[k], k);
+      r.resolve_bucket(hider, local);
+      r.filter_bucket(b, hider, local);
+      const reyes::PixelRect rect = r.bucket_rect(b);
+      std::vector<float> whole;
+      for (int y = rect.y0; y < rect.y1; ++y) {
+        for (int x = rect.x0; x < rect.x1; ++x) {
+          const float* p = r.framebuffer().pixel(x, y);
+          whole.insert(whole.end(), p, p + r.framebuffer().channels);
+        }
+      }
+      r.hide_bucket(b, list, hider, local);
+      r.filter_bucket(b, hider, local);
+      size_t at = 0;
+      for (int y = rect.y0; y < rect.y1; ++y) {
+        for (int x = rect.x0; x < rect.x1; ++x) {
+          const float* p = r.framebuffer().pixel(x, y);
+          differing +=
+              std::memcmp(p, whole.data() + at,
+                          static_cast<size_t>(r.framebuffer().channels) * sizeof(float)) != 0;
+          at += static_cast<size_t>(r.framebuffer().channels);
+        }
+      }
+    }
+    EXPECT_EQ(differing, 0) << c.filter.xwidth;
+  }
+}
+
 }  // namespace

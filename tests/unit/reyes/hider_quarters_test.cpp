@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -376,6 +377,114 @@ TEST(HiderQuarters, RowsAndColumnsOutsideTheRegionAreSkippedWithTheSameCounts) {
     EXPECT_EQ(hider.stats().sample_hits, pixels - expect_culled) << x0 << "," << y0;
     EXPECT_GT(pixels, 100u);
   }
+}
+
+TEST(HiderQuarters, TrimmedSamplesStayEmptyAndTheOthersMatchTheWholeRegion) {
+  // A trim cuts sub-cell columns and rows off the region's edges: their samples must stay
+  // empty, those left must get the bits the untrimmed hider gives them (whichever path), and
+  // the depth snapshot must count only them.
+  const std::vector<reyes::ShadedGrid> grids = fine_grids(515);
+  const reyes::PixelRect region{2, 1, 30, 27};
+  const reyes::SampleTrim trims[] = {{3, 3, 3, 3}, {0, 5, 1, 0}, {7, 0, 0, 8}, {0, 0, 0, 0}};
+  for (const auto& [xs, ys] : {std::pair{6, 6}, std::pair{5, 3}, std::pair{3, 7}}) {
+    for (bool perspective : {false, true}) {
+      for (bool fast : {true, false}) {
+        reyes::HiderSettings s;
+        s.xsamples = xs;
+        s.ysamples = ys;
+        s.seed = 5;
+        s.perspective = perspective;
+        s.fast_paths = fast;
+        const reyes::SamplePattern pattern(xs, ys, s.jitter, s.seed);
+        reyes::BucketHider whole(s, pattern, region);
+        for (size_t g = 0; g < grids.size(); ++g) whole.add(grids[g], g);
+        std::vector<float> whole_depths;
+        whole.farthest_opaque_depths(whole_depths);
+        whole.resolve();
+        reyes::BucketHider empty(s, pattern, region);
+        empty.resolve();
+        for (const reyes::SampleTrim& trim : trims) {
+          reyes::BucketHider cut(s, pattern, reyes::PixelRect{});
+          cut.reset(region, trim);
+          for (size_t g = 0; g < grids.size(); ++g) cut.add(grids[g], g);
+          std::vector<float> depths;
+          cut.farthest_opaque_depths(depths);
+          cut.resolve();
+          const int kx0 = trim.left;
+          const int kx1 = region.width() * xs - 1 - trim.right;
+          const int ky0 = trim.top;
+          const int ky1 = region.height() * ys - 1 - trim.bottom;
+          int kept = 0, differing = 0, not_empty = 0, wrong_depth = 0, wrong_touch = 0;
+          for (int y = region.y0; y < region.y1; ++y) {
+            for (int x = region.x0; x < region.x1; ++x) {
+              float farthest = -INFINITY;
+              bool any_fragment = false;
+              for (int k = 0; k < pattern.per_pixel(); ++k) {
+                const int kx = (x - region.x0) * xs + k % xs;
+                const int ky = (y - region.y0) * ys + k / xs;
+                const size_t bytes = static_cast<size_t>(cut.stride()) * sizeof(float);
+                if (kx >= kx0 && kx <= kx1 && ky >= ky0 && ky <= ky1) {
+                  ++kept;
+                  differing +=
+                      std::memcmp(cut.resolved(x, y, k), whole.resolved(x, y, k), bytes) != 0;
+                  const float z = whole.resolved(x, y, k)[reyes::sample_layout::depth];
+                  // Only opaque fragments set depth here (zthreshold 1); FLT_MAX is none.
+                  farthest = std::max(farthest, z == FLT_MAX ? INFINITY : z);
+                  any_fragment |=
+                      std::memcmp(whole.resolved(x, y, k), empty.resolved(x, y, k), bytes) != 0;
+                } else {
+                  not_empty +=
+                      std::memcmp(cut.resolved(x, y, k), empty.resolved(x, y, k), bytes) != 0;
+                }
+              }
+              const size_t p =
+                  static_cast<size_t>((y - region.y0) * region.width() + (x - region.x0));
+              wrong_depth += !(depths[p] == farthest);
+              // A kept sample with a visible fragment makes its pixel touched; cut samples never
+              // do.
+              wrong_touch += cut.touched(x, y) && !whole.touched(x, y);
+              wrong_touch += any_fragment && !cut.touched(x, y);
+            }
+          }
+          const std::string what = std::to_string(xs) + "x" + std::to_string(ys) + " trim " +
+                                   std::to_string(trim.left) + "," + std::to_string(trim.right) +
+                                   "," + std::to_string(trim.top) + "," +
+                                   std::to_string(trim.bottom) + " persp " +
+                                   std::to_string(perspective) + " fast " + std::to_string(fast);
+          EXPECT_EQ(differing, 0) << what;
+          EXPECT_EQ(not_empty, 0) << what;
+          EXPECT_EQ(wrong_depth, 0) << what;
+          EXPECT_EQ(wrong_touch, 0) << what;
+          EXPECT_GT(kept, region.width() * region.height() * xs * ys / 2) << what;
+          if (trim.left + trim.right + trim.top + trim.bottom == 0) {
+            EXPECT_EQ(cut.stats().sample_hits, whole.stats().sample_hits) << what;
+            EXPECT_EQ(depths, whole_depths) << what;
+          } else {
+            EXPECT_LT(cut.stats().sample_hits, whole.stats().sample_hits) << what;
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(HiderQuarters, ATrimLeavingNoSampleHidesNothing) {
+  const std::vector<reyes::ShadedGrid> grids = fine_grids(99);
+  reyes::HiderSettings s;
+  s.xsamples = 4;
+  s.ysamples = 4;
+  const reyes::SamplePattern pattern(4, 4, s.jitter, s.seed);
+  const reyes::PixelRect region{0, 0, 8, 8};
+  reyes::BucketHider cut(s, pattern, reyes::PixelRect{});
+  cut.reset(region, reyes::SampleTrim{20, 12, 0, 0});  // 32 columns, all cut
+  for (size_t g = 0; g < grids.size(); ++g) cut.add(grids[g], g);
+  std::vector<float> depths;
+  cut.farthest_opaque_depths(depths);
+  cut.resolve();
+  EXPECT_FALSE(cut.any_touched());
+  EXPECT_EQ(cut.stats().sample_hits, 0u);
+  ASSERT_EQ(depths.size(), 64u);
+  for (float d : depths) EXPECT_EQ(d, -INFINITY);
 }
 
 }  // namespace
