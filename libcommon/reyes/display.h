@@ -133,7 +133,8 @@ class DisplayStream {
   DisplayStream& operator=(const DisplayStream&) = delete;
 
   bool streaming() const { return streaming_; }
-  // Finishes the pixels of `rect` (inside the window; fb.window must be the window) into every
+  // Finishes the pixels of `rect` (inside the window and fb.window: fb is the frame's
+  // framebuffer or one holding just those pixels, BucketRenderer::keep_framebuffer) into every
   // display image. The images are allocated by the first call. Safe to call concurrently for
   // disjoint rectangles; each pixel of the window must be added once before write().
   void add(const Framebuffer& fb, const PixelRect& rect);

@@ -377,12 +377,12 @@ void BucketRenderer::filter_color(const BucketHider& hider, const int* xs, int y
   }
 }
 
-void BucketRenderer::finish_pixel(const BucketHider& hider, int x, int y, const float* c,
-                                  const float* aov, double wsum) {
-  float* out = framebuffer_.pixel(x, y);
+void BucketRenderer::finish_pixel(Framebuffer& fb, const BucketHider& hider, int x, int y,
+                                  const float* c, const float* aov, double wsum) {
+  float* out = fb.pixel(x, y);
   const float inv = wsum != 0 ? static_cast<float>(1 / wsum) : 0.0f;
   for (int ch = 0; ch < 6; ++ch) out[ch] = c[ch] * inv;
-  const int aov_channels = framebuffer_.channels - sample_layout::aovs;
+  const int aov_channels = fb.channels - sample_layout::aovs;
   for (int ch = 0; ch < aov_channels; ++ch) out[sample_layout::aovs + ch] = aov[ch] * inv;
   // Depth comes from the pixel's own samples, never through the colour filter (5.8).
   const int n = pattern_.per_pixel();
@@ -416,6 +416,16 @@ void BucketRenderer::finish_pixel(const BucketHider& hider, int x, int y, const 
 void BucketRenderer::filter_bucket(int bucket, const BucketHider& hider, RenderStats& local) {
   const PixelRect core = bucket_rect(bucket);
   const int channels = framebuffer_.channels;
+  // Without a kept frame, the bucket's own pixels (a few kilobytes, reused by the allocator
+  // from bucket to bucket) instead of the frame's: no page of a frame-sized buffer is touched.
+  Framebuffer tile;
+  if (!keep_framebuffer_) {
+    tile.window = core;
+    tile.channels = channels;
+    tile.data.resize(static_cast<size_t>(core.width()) * static_cast<size_t>(core.height()) *
+                     static_cast<size_t>(channels));
+  }
+  Framebuffer& fb = keep_framebuffer_ ? framebuffer_ : tile;
   const auto hidden = std::chrono::steady_clock::now();
   const int ox_count = 2 * margin_x_ + 1;
   const size_t offsets = static_cast<size_t>(ox_count) * static_cast<size_t>(2 * margin_y_ + 1);
@@ -441,7 +451,7 @@ void BucketRenderer::filter_bucket(int bucket, const BucketHider& hider, RenderS
         // What the filter computes for it: colour, opacity and AOVs +0 (see empty_is_zero_),
         // depth FLT_MAX for every depth filter (min and max of FLT_MAX, and the average of no
         // depths), padding 0.
-        float* out = framebuffer_.pixel(x, y);
+        float* out = fb.pixel(x, y);
         std::fill(out, out + 6, 0.0f);
         out[sample_layout::depth] = FLT_MAX;
         out[sample_layout::depth + 1] = 0.0f;
@@ -453,7 +463,8 @@ void BucketRenderer::filter_bucket(int bucket, const BucketHider& hider, RenderS
         pending[npending++] = x;
         if (npending == 4) {
           filter_color<4>(hider, pending, y, c, wsum);
-          for (int k = 0; k < 4; ++k) finish_pixel(hider, pending[k], y, c[k], nullptr, wsum[k]);
+          for (int k = 0; k < 4; ++k)
+            finish_pixel(fb, hider, pending[k], y, c[k], nullptr, wsum[k]);
           npending = 0;
         }
         continue;
@@ -481,19 +492,31 @@ void BucketRenderer::filter_bucket(int bucket, const BucketHider& hider, RenderS
           }
         }
       }
-      finish_pixel(hider, x, y, c8, acc.data(), sum);
+      finish_pixel(fb, hider, x, y, c8, acc.data(), sum);
     }
     // The row's last pixels, one by one.
     for (int k = 0; k < npending; ++k) {
       filter_color<1>(hider, pending + k, y, c, wsum);
-      finish_pixel(hider, pending[k], y, c[0], nullptr, wsum[0]);
+      finish_pixel(fb, hider, pending[k], y, c[0], nullptr, wsum[0]);
     }
     npending = 0;
   }
   local.filter_seconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - hidden).count();
   ++local.buckets;
-  if (on_filtered_) on_filtered_(framebuffer_, core);
+  if (on_filtered_) on_filtered_(fb, core);
+}
+
+void BucketRenderer::keep_framebuffer(bool keep) {
+  keep_framebuffer_ = keep;
+  if (keep) {
+    framebuffer_.data.resize(static_cast<size_t>(framebuffer_.window.width()) *
+                             static_cast<size_t>(framebuffer_.window.height()) *
+                             static_cast<size_t>(framebuffer_.channels));
+  } else {
+    // Never written yet (filter_bucket writes it): its pages were never touched either.
+    decltype(framebuffer_.data)().swap(framebuffer_.data);
+  }
 }
 
 void BucketRenderer::render(const BucketDone& on_done) {

@@ -157,13 +157,20 @@ class BucketRenderer {
   void resolve_bucket(BucketHider& hider, RenderStats& local) const;
   // Filters the samples of the last hide_bucket(bucket, ...) on `hider` into the bucket's
   // framebuffer pixels (every float of each, which nothing wrote before: the framebuffer holds
-  // indeterminate values until its bucket is filtered). Distinct buckets may be filtered
-  // concurrently.
+  // indeterminate values until its bucket is filtered), or into a framebuffer of the bucket's
+  // own (keep_framebuffer(false)). Distinct buckets may be filtered concurrently.
   void filter_bucket(int bucket, const BucketHider& hider, RenderStats& local);
-  // Called at the end of every filter_bucket() with the framebuffer and the bucket's pixels, on
+  // Called at the end of every filter_bucket() with the framebuffer holding the bucket's pixels
+  // (the frame's, or the bucket's own: see keep_framebuffer) and the bucket's rectangle, on
   // the filtering thread and not serialised: concurrently for distinct buckets, so it may read
   // only the pixels it is given (DisplayStream::add). Set it before rendering.
   void set_on_filtered(BucketDone on_filtered) { on_filtered_ = std::move(on_filtered); }
+  // false: each bucket is filtered into a bucket-sized framebuffer of its own (window the
+  // bucket's pixels), handed to on_filtered and dropped, and framebuffer() keeps its window and
+  // channels but holds no pixels — for renders whose only reader of the pixels is on_filtered
+  // (a streaming DisplayStream), which then never touch a frame-sized buffer. Call it before
+  // rendering; true (the default) filters into framebuffer().
+  void keep_framebuffer(bool keep);
   // Adds a worker's counters to stats() (not thread-safe: call after the workers are done).
   void merge_stats(const RenderStats& local);
 
@@ -183,10 +190,10 @@ class BucketRenderer {
   template <int K>
   void filter_color(const BucketHider& hider, const int* xs, int y, float (*c)[8],
                     double* wsum) const;
-  // Writes pixel (x, y)'s framebuffer values from its filtered colour and opacity, AOVs
+  // Writes pixel (x, y)'s values in `fb` from its filtered colour and opacity, AOVs
   // (`aov`, null without AOVs) and weight sum, and its depth from its own samples.
-  void finish_pixel(const BucketHider& hider, int x, int y, const float* c, const float* aov,
-                    double wsum);
+  void finish_pixel(Framebuffer& fb, const BucketHider& hider, int x, int y, const float* c,
+                    const float* aov, double wsum);
   void render_bucket(int bucket, RenderStats& local, BucketHider& hider);
 
   RenderSettings settings_;
@@ -211,6 +218,7 @@ class BucketRenderer {
   // opacity and AOVs.
   bool empty_is_zero_ = false;
   SampleTrim trim_;  // from the weights (build_weights)
+  bool keep_framebuffer_ = true;
   RenderStats stats_;
   BucketDone on_filtered_;
 };

@@ -732,6 +732,9 @@ void SceneBuilder::Impl::render_world() {
   if (files.streaming()) {
     renderer.set_on_filtered(
         [&files](const Framebuffer& fb, const PixelRect& r) { files.add(fb, r); });
+    // Nothing else reads the frame's pixels (framebuffer windows would): each bucket is
+    // filtered into pixels of its own instead of a frame-sized buffer (70 MB at 1800 × 1200).
+    if (live.empty()) renderer.keep_framebuffer(false);
   }
 
   const BucketDone live_done = live.callback();

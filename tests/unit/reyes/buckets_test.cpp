@@ -282,6 +282,49 @@ TEST(Buckets, OnFilteredSeesFinalPixelsOfEveryBucket) {
   EXPECT_EQ(0, std::memcmp(seen.data(), r.framebuffer().data.data(), seen.size() * sizeof(float)));
 }
 
+// keep_framebuffer(false): each bucket's pixels arrive in a framebuffer of the bucket's own,
+// the same bits the kept frame holds, and the frame itself holds none.
+TEST(Buckets, UnkeptFramebufferHandsOnTheSamePixelsBucketByBucket) {
+  for (int threads : {1, 2}) {
+    auto s = busy_settings(30);
+    s.threads = threads;
+    s.bucket_width = 7;
+    s.bucket_height = 4;
+    base::CollectingSink sink;
+    base::Diagnostics d(sink);
+    reyes::BucketRenderer kept(s);
+    reyes::BucketRenderer unkept(s);
+    unkept.keep_framebuffer(false);
+    for (auto& g : busy_scene(30)) {
+      kept.add_grid(g, d, {});
+      unkept.add_grid(g, d, {});
+    }
+    kept.render();
+    std::vector<float> seen(30 * 30 * 8, -1.0f);
+    std::atomic<int> calls{0}, own{0};
+    unkept.set_on_filtered([&](const reyes::Framebuffer& fb, const reyes::PixelRect& rect) {
+      ++calls;
+      own += fb.window == rect && fb.data.size() == static_cast<size_t>(rect.width()) *
+                                                        static_cast<size_t>(rect.height()) * 8;
+      for (int y = rect.y0; y < rect.y1; ++y) {
+        for (int x = rect.x0; x < rect.x1; ++x) {
+          std::memcpy(&seen[static_cast<size_t>(y * 30 + x) * 8], fb.pixel(x, y),
+                      8 * sizeof(float));
+        }
+      }
+    });
+    unkept.render();
+    EXPECT_EQ(calls.load(), 5 * 8);
+    EXPECT_EQ(own.load(), 5 * 8);
+    EXPECT_TRUE(unkept.framebuffer().data.empty());
+    EXPECT_EQ(unkept.framebuffer().window, kept.framebuffer().window);
+    ASSERT_EQ(kept.framebuffer().data.size(), seen.size());
+    EXPECT_EQ(0,
+              std::memcmp(seen.data(), kept.framebuffer().data.data(), seen.size() * sizeof(float)))
+        << threads;
+  }
+}
+
 TEST(Buckets, TrimmedMarginsGiveThePixelsOfWholeOnes) {
   // The margin sub-cells beyond every filter's reach are trimmed from the hiders: each bucket
   // filtered from its trimmed hider (hide_bucket) must equal the same bucket filtered from a
