@@ -291,8 +291,11 @@ void Machine::layout(int usize, int vsize) {
     const size_t per = types_[k].is_varying() ? static_cast<size_t>(npoints_) : 1;
     (types_[k].type == Type::string ? ns : nf) += per * static_cast<size_t>(per_point_[k]);
   }
-  // assign() keeps the capacity: a machine reused for a grid no larger allocates nothing.
-  floats_.assign(nf, 0.0f);
+  // resize() keeps the capacity: a machine reused for a grid no larger allocates nothing. Only
+  // the slots reset() clears are zeroed below: the temporaries of a shader without derivatives
+  // are written before they are read at the same points, so what an earlier grid left in them
+  // never shows (it was zeroed here before, ~3 GB of stores for the big teapot's 20 k grids).
+  floats_.resize(nf);
   strings_.assign(ns, std::string());
   slots_.resize(types_.size());
   nf = ns = 0;
@@ -318,9 +321,8 @@ void Machine::layout(int usize, int vsize) {
   for (std::vector<uint8_t>& m : pool_) m.assign(static_cast<size_t>(npoints_), 0);
   nactive_ = npoints_;
   all_ = true;
-  // Everything is zero: only the constants and the ones remain to be set.
   clean_ = false;
-  set_initial(false);
+  set_initial();
   clean_ = true;
 }
 
@@ -351,14 +353,14 @@ builtins::Value Machine::named(std::string_view name) {
 
 void Machine::reset() {
   if (clean_) return;
-  set_initial(true);
+  set_initial();
 }
 
-void Machine::set_initial(bool zero) {
+void Machine::set_initial() {
   const ir::Program& p = program();
   // Everything starts at zero, so no value of an earlier grid shows through (results must not
   // depend on the order grids are shaded in); cleared_ says which slots (see the constructor).
-  for (size_t k = 0; zero && k < slots_.size(); ++k) {
+  for (size_t k = 0; k < slots_.size(); ++k) {
     if (!cleared_[k]) continue;
     const Slot& sl = slots_[k];
     const size_t len = (sl.type.is_varying() ? static_cast<size_t>(npoints_) : 1) *

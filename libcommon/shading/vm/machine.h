@@ -262,7 +262,7 @@ class Machine final : public builtins::ShaderHooks {
  private:
   struct Frame;
   void layout(int usize, int vsize);
-  void set_initial(bool zero);  // reset(); `zero` false when the storage is zero already
+  void set_initial();  // reset(): zeroes the cleared_ slots, sets constants, Oi, Ol and lit_
   void execute(const std::vector<Step>& code);
   void set_mask(const std::vector<uint8_t>& m);
   void recount();

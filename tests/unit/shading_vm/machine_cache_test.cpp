@@ -1,6 +1,9 @@
 // Machines reused between grids (MachineCache, Machine::resize): a reused machine must be in
-// the state of a new one, so that which machine a grid gets (thread timing, in the renderer)
-// never changes what it computes. The reference is a new Machine, and hand-computed results.
+// the state of a new one in everything a program can read before writing it (its compiler
+// temporaries, written first at the points that read them, keep what an earlier grid left when
+// no derivative reads neighbours), and must compute the same bits, so that which machine a grid
+// gets (thread timing, in the renderer) never changes what it computes. The reference is a new
+// Machine, and hand-computed results.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -44,11 +47,13 @@ struct Compiled {
 const char* kConditional =
     "surface s(float k = 2) { float x; if (u > 0.5) x = k; Ci = color(x, s, t); Oi = 0.5; }";
 
-// Every symbol's storage of `a` equals that of `b` bit for bit (both usize × vsize).
+// Every symbol's storage of `a` equals that of `b` bit for bit (both usize × vsize), but for
+// the temporaries of a shader without derivatives.
 void expect_same_storage(vm::Machine& a, vm::Machine& b) {
   ASSERT_EQ(a.npoints(), b.npoints());
   const int n = a.npoints();
   for (size_t k = 0; k < a.program().symbols.size(); ++k) {
+    if (a.program().symbols[k].kind == ir::SymbolKind::temp && !a.shader().uses_grid()) continue;
     const builtins::Value va = a.value(static_cast<int>(k));
     const builtins::Value vb = b.value(static_cast<int>(k));
     const int copies = va.type.is_varying() ? n : 1;
@@ -91,9 +96,15 @@ TEST(VmMachineCache, TakenMachineIsLikeANewOne) {
     EXPECT_EQ(again->npoints(), w * h);
     vm::Machine fresh(inst->shader, w, h);
     expect_same_storage(*again, fresh);
-    // Dirty it again before giving it back.
-    vm::bind_parameters(*inst, *again, {});
-    ASSERT_TRUE(again->run(c.options()));
+    // The same inputs give the same bits (u > 0.5 at every other point), which dirties it again
+    // before it goes back.
+    for (vm::Machine* m : {again.get(), &fresh}) {
+      vm::bind_parameters(*inst, *m, {});
+      builtins::Value mu = m->global(vm::Global::u);
+      for (int i = 0; mu.f != nullptr && i < w * h; ++i) mu.f[i] = i % 2 ? 0.75f : 0.25f;
+      ASSERT_TRUE(m->run(c.options()));
+    }
+    expect_same_storage(*again, fresh);
     cache.give(std::move(again));
   }
 }
