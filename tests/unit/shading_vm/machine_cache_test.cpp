@@ -98,11 +98,11 @@ TEST(VmMachineCache, TakenMachineIsLikeANewOne) {
     expect_same_storage(*again, fresh);
     // The same inputs give the same bits (u > 0.5 at every other point), which dirties it again
     // before it goes back.
-    for (vm::Machine* m : {again.get(), &fresh}) {
-      vm::bind_parameters(*inst, *m, {});
-      builtins::Value mu = m->global(vm::Global::u);
+    for (vm::Machine* machine : {again.get(), &fresh}) {
+      vm::bind_parameters(*inst, *machine, {});
+      builtins::Value mu = machine->global(vm::Global::u);
       for (int i = 0; mu.f != nullptr && i < w * h; ++i) mu.f[i] = i % 2 ? 0.75f : 0.25f;
-      ASSERT_TRUE(m->run(c.options()));
+      ASSERT_TRUE(machine->run(c.options()));
     }
     expect_same_storage(*again, fresh);
     cache.give(std::move(again));
