@@ -1005,20 +1005,29 @@ void BucketHider::mark_touched() {
   if (!prepared_) return;
   const int xs = pattern_.xsamples();
   const int ys = pattern_.ysamples();
-  // An opaque fragment left its depth (finite) in depth_; the others are in fragments_.
-  const float* dz = depth_.data();
-  for (int ky = 0; ky < sub_h_; ++ky) {
-    uint8_t* touched_row = touched_.data() + static_cast<size_t>(ky / ys * w);
-    for (int px = 0; px < w; ++px, dz += xs) {
-      bool hit = false;
-      for (int si = 0; si < xs; ++si) hit |= dz[si] < INFINITY;
-      touched_row[px] |= static_cast<uint8_t>(hit);
+  // An opaque fragment left its depth (finite) in depth_; the others are in fragments_. Per
+  // pixel row: which sub-cell columns hold one, over the row's sub-cell rows (vectorisable),
+  // then each pixel's columns of that.
+  const size_t sub_w = static_cast<size_t>(sub_w_);
+  std::vector<uint8_t> column(sub_w);
+  for (int py = 0; py < region_.height(); ++py) {
+    const float* d = depth_.data() + static_cast<size_t>(py * ys) * sub_w;
+    for (size_t k = 0; k < sub_w; ++k) column[k] = d[k] < INFINITY;
+    for (int sj = 1; sj < ys; ++sj) {
+      d += sub_w;
+      for (size_t k = 0; k < sub_w; ++k) column[k] |= d[k] < INFINITY;
+    }
+    uint8_t* touched_row = touched_.data() + static_cast<size_t>(py) * static_cast<size_t>(w);
+    for (int px = 0; px < w; ++px) {
+      uint8_t hit = 0;
+      for (int si = 0; si < xs; ++si) hit |= column[static_cast<size_t>(px * xs + si)];
+      touched_row[px] = hit;
     }
   }
-  const uint32_t sub_w = static_cast<uint32_t>(sub_w_);
+  const uint32_t sub_w32 = static_cast<uint32_t>(sub_w_);
   for (const Fragment& f : fragments_) {
-    const uint32_t ky = f.sample / sub_w;
-    const uint32_t kx = f.sample % sub_w;
+    const uint32_t ky = f.sample / sub_w32;
+    const uint32_t kx = f.sample % sub_w32;
     touched_[static_cast<size_t>(ky / static_cast<uint32_t>(ys)) * static_cast<size_t>(w) +
              static_cast<size_t>(kx / static_cast<uint32_t>(xs))] = 1;
   }
