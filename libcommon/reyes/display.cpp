@@ -294,39 +294,47 @@ std::optional<DisplayFill> start_display(const PixelRect& window, const DisplayS
 
 // Quantizes the pixels of `part` (rows inside f.window) into f.out.
 void fill_display(DisplayFill& f, const FinishedImage& part, const OutputSettings& settings) {
-  const int n = static_cast<int>(f.channels.size());
+  const size_t n = f.channels.size();
+  // Per channel, once rather than per pixel: where its value sits in a finished pixel, and
+  // whether the image holds the code itself or what the file type reads back as it. Alone, a
+  // channel's type is its quantizer's; mixed into a float file, integer codes keep the value an
+  // integer file would read back as.
+  std::vector<int> source(n);
+  std::vector<uint8_t> as_stored(n);
+  for (size_t c = 0; c < n; ++c) {
+    const ChannelSource& ch = f.channels[c];
+    switch (ch.kind) {
+      case ChannelSource::Kind::color:
+        source[c] = finished_layout::color + ch.component;
+        break;
+      case ChannelSource::Kind::opacity:
+        source[c] = finished_layout::opacity + ch.component;
+        break;
+      case ChannelSource::Kind::alpha:
+        source[c] = finished_layout::alpha;
+        break;
+      case ChannelSource::Kind::depth:
+        source[c] = finished_layout::depth;
+        break;
+      case ChannelSource::Kind::aov:
+        source[c] =
+            finished_layout::aovs + f.aov_offset[static_cast<size_t>(ch.aov)] + ch.component;
+        break;
+    }
+    const Quantizer& q = f.quant[c];
+    as_stored[c] = !q.is_float() && (f.mixed || q.pixel_type() != image::PixelType::float32);
+  }
+  image::Image& out = f.out.pixels;
   for (int y = part.window.y0; y < part.window.y1; ++y) {
-    for (int x = part.window.x0; x < part.window.x1; ++x) {
+    if (part.window.x0 >= part.window.x1) break;
+    float* o = out.pixels.data() + out.index(part.window.x0 - f.window.x0, y - f.window.y0, 0);
+    for (int x = part.window.x0; x < part.window.x1; ++x, o += n) {
       const float* p = part.pixel(x, y);
       const float xi = dither_value(x, y, settings.seed);
-      for (int c = 0; c < n; ++c) {
-        const ChannelSource& ch = f.channels[static_cast<size_t>(c)];
-        float v = 0;
-        switch (ch.kind) {
-          case ChannelSource::Kind::color:
-            v = p[finished_layout::color + ch.component];
-            break;
-          case ChannelSource::Kind::opacity:
-            v = p[finished_layout::opacity + ch.component];
-            break;
-          case ChannelSource::Kind::alpha:
-            v = p[finished_layout::alpha];
-            break;
-          case ChannelSource::Kind::depth:
-            v = p[finished_layout::depth];
-            break;
-          case ChannelSource::Kind::aov:
-            v = p[finished_layout::aovs + f.aov_offset[static_cast<size_t>(ch.aov)] + ch.component];
-            break;
-        }
-        const Quantizer& q = f.quant[static_cast<size_t>(c)];
-        const float code = q.code(v, xi);
-        // Alone, a channel's type is its quantizer's; mixed into a float file, integer codes
-        // keep the value an integer file would read back as.
-        f.out.pixels.at(x - f.window.x0, y - f.window.y0, c) =
-            q.is_float()
-                ? code
-                : (f.mixed || q.pixel_type() != image::PixelType::float32 ? q.stored(code) : code);
+      for (size_t c = 0; c < n; ++c) {
+        const Quantizer& q = f.quant[c];
+        const float code = q.code(p[source[c]], xi);
+        o[c] = as_stored[c] ? q.stored(code) : code;
       }
     }
   }
