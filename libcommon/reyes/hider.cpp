@@ -963,39 +963,50 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint64_t sequence) {
   stats_.sample_hits += hits;
 }
 
-void BucketHider::farthest_opaque_depths(std::vector<float>& out) const {
+template <typename Op>
+void BucketHider::fold_pixel_depths(float none, Op op, std::vector<float>& out) const {
   const int w = region_.width();
   const int h = region_.height();
-  out.assign(static_cast<size_t>(std::max(0, w)) * static_cast<size_t>(std::max(0, h)), INFINITY);
-  if (!prepared_) return;
+  out.resize(static_cast<size_t>(w) * static_cast<size_t>(h));
   const int xs = pattern_.xsamples();
   const int ys = pattern_.ysamples();
   const size_t sub_w = static_cast<size_t>(sub_w_);
-  // Per pixel row: the elementwise maximum of its sub-cell rows the trim leaves (vectorisable),
-  // then each pixel's columns of it the trim leaves.
+  // Per pixel row: its sub-cell rows the trim leaves folded elementwise (vectorisable), then
+  // each pixel's columns of that the trim leaves.
   std::vector<float> columns(sub_w);
   for (int py = 0; py < h; ++py) {
     float* o = out.data() + static_cast<size_t>(py) * static_cast<size_t>(w);
     const int r0 = std::max(py * ys, ky_lo_);
     const int r1 = std::min(py * ys + ys - 1, ky_hi_);
     if (r0 > r1) {
-      std::fill(o, o + w, -INFINITY);
+      std::fill(o, o + w, none);
       continue;
     }
     const float* d = depth_.data() + static_cast<size_t>(r0) * sub_w;
     std::copy(d, d + sub_w, columns.begin());
     for (int r = r0 + 1; r <= r1; ++r) {
       d += sub_w;
-      for (size_t k = 0; k < sub_w; ++k) columns[k] = std::max(columns[k], d[k]);
+      for (size_t k = 0; k < sub_w; ++k) columns[k] = op(columns[k], d[k]);
     }
     for (int px = 0; px < w; ++px) {
       const int k0 = std::max(px * xs, kx_lo_);
       const int k1 = std::min(px * xs + xs - 1, kx_hi_);
-      float farthest = -INFINITY;
-      for (int k = k0; k <= k1; ++k) farthest = std::max(farthest, columns[static_cast<size_t>(k)]);
-      o[px] = farthest;
+      float folded = none;
+      for (int k = k0; k <= k1; ++k) folded = op(folded, columns[static_cast<size_t>(k)]);
+      o[px] = folded;
     }
   }
+}
+
+void BucketHider::farthest_opaque_depths(std::vector<float>& out) const {
+  if (!prepared_) {
+    out.assign(static_cast<size_t>(std::max(0, region_.width())) *
+                   static_cast<size_t>(std::max(0, region_.height())),
+               INFINITY);
+    return;
+  }
+  fold_pixel_depths(
+      -INFINITY, [](float a, float b) { return std::max(a, b); }, out);
 }
 
 void BucketHider::mark_touched() {
@@ -1005,29 +1016,15 @@ void BucketHider::mark_touched() {
   if (!prepared_) return;
   const int xs = pattern_.xsamples();
   const int ys = pattern_.ysamples();
-  // An opaque fragment left its depth (finite) in depth_; the others are in fragments_. Per
-  // pixel row: which sub-cell columns hold one, over the row's sub-cell rows (vectorisable),
-  // then each pixel's columns of that.
-  const size_t sub_w = static_cast<size_t>(sub_w_);
-  std::vector<uint8_t> column(sub_w);
-  for (int py = 0; py < region_.height(); ++py) {
-    const float* d = depth_.data() + static_cast<size_t>(py * ys) * sub_w;
-    for (size_t k = 0; k < sub_w; ++k) column[k] = d[k] < INFINITY;
-    for (int sj = 1; sj < ys; ++sj) {
-      d += sub_w;
-      for (size_t k = 0; k < sub_w; ++k) column[k] |= d[k] < INFINITY;
-    }
-    uint8_t* touched_row = touched_.data() + static_cast<size_t>(py) * static_cast<size_t>(w);
-    for (int px = 0; px < w; ++px) {
-      uint8_t hit = 0;
-      for (int si = 0; si < xs; ++si) hit |= column[static_cast<size_t>(px * xs + si)];
-      touched_row[px] = hit;
-    }
-  }
-  const uint32_t sub_w32 = static_cast<uint32_t>(sub_w_);
+  // An opaque fragment left its depth (finite) in depth_ (trimmed samples never get one); the
+  // others are in fragments_.
+  fold_pixel_depths(
+      INFINITY, [](float a, float b) { return std::min(a, b); }, nearest_);
+  for (size_t p = 0; p < touched_.size(); ++p) touched_[p] = nearest_[p] < INFINITY;
+  const uint32_t sub_w = static_cast<uint32_t>(sub_w_);
   for (const Fragment& f : fragments_) {
-    const uint32_t ky = f.sample / sub_w32;
-    const uint32_t kx = f.sample % sub_w32;
+    const uint32_t ky = f.sample / sub_w;
+    const uint32_t kx = f.sample % sub_w;
     touched_[static_cast<size_t>(ky / static_cast<uint32_t>(ys)) * static_cast<size_t>(w) +
              static_cast<size_t>(kx / static_cast<uint32_t>(xs))] = 1;
   }

@@ -152,6 +152,11 @@ class BucketHider {
   void prepare();
   // Sets touched_ from depth_ and the fragments (after the fragments are sorted).
   void mark_touched();
+  // Per pixel of the region (row-major, into `out`): `op` folded over the depths in depth_ of
+  // its samples the trim leaves, starting from `none` (what a pixel with none of them gets).
+  // The storage must be laid out.
+  template <typename Op>
+  void fold_pixel_depths(float none, Op op, std::vector<float>& out) const;
   template <bool Smooth, bool Aovs>
   void add_grid(const ShadedGrid& grid, uint64_t sequence);
   // Records a visible fragment of internal sample `sample`, whose resolved values start at
@@ -232,6 +237,7 @@ class BucketHider {
   std::vector<const GridAov*> aov_sources_;
   std::vector<float> aov_value_;
   std::vector<int> nearest_set_;
+  std::vector<float> nearest_;  // mark_touched()'s per-pixel nearest opaque depths
   HiderStats stats_;
   size_t peak_bytes_ = 0;
 };
