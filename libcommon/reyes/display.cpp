@@ -326,7 +326,6 @@ void fill_display(DisplayFill& f, const FinishedImage& part, const OutputSetting
   }
   image::Image& out = f.out.pixels;
   for (int y = part.window.y0; y < part.window.y1; ++y) {
-    if (part.window.x0 >= part.window.x1) break;
     float* o = out.pixels.data() + out.index(part.window.x0 - f.window.x0, y - f.window.y0, 0);
     for (int x = part.window.x0; x < part.window.x1; ++x, o += n) {
       const float* p = part.pixel(x, y);
