@@ -3,9 +3,12 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <system_error>
+#include <vector>
 
 #include "image/oiio/util.h"
 
@@ -17,6 +20,20 @@ using detail::oiio_error;
 using detail::oiio_type;
 using detail::remove_quietly;
 using detail::temp_name;
+
+// What OpenImageIO makes of a float written to an 8-bit file: x · 255 rounded half away from
+// zero, clamped to [0, 255], NaN 0 (tests/unit/image pins it against OpenImageIO's own
+// conversion). Written out so that it vectorises: OpenImageIO converts one value at a time,
+// ~25 ms for an 1800 × 1200 RGB image, all of it on the render's serial tail.
+void to_uint8(const float* in, uint8_t* out, size_t n) {
+  for (size_t i = 0; i < n; ++i) {
+    float v = in[i] * 255.0f;
+    v = v > 0.0f ? v : 0.0f;  // NaN too
+    v = v < 255.0f ? v : 255.0f;
+    const int whole = static_cast<int>(v);
+    out[i] = static_cast<uint8_t>(whole + (v - static_cast<float>(whole) >= 0.5f ? 1 : 0));
+  }
+}
 }  // namespace
 
 Image read(const std::string& path) {
@@ -80,7 +97,15 @@ void write(const std::string& path, const Image& img, const WriteOptions& option
     remove_quietly(temp);
     fail(path, "cannot write", err);
   }
-  bool ok = out->write_image(OIIO::TypeDesc::FLOAT, img.pixels.data());
+  bool ok = false;
+  if (out->spec().format == OIIO::TypeDesc::UINT8 && std::strcmp(out->format_name(), "tiff") == 0) {
+    // TIFF stores associated alpha as it is, so the bytes are all OpenImageIO would make.
+    std::vector<uint8_t> bytes(img.pixels.size());
+    to_uint8(img.pixels.data(), bytes.data(), bytes.size());
+    ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
+  } else {
+    ok = out->write_image(OIIO::TypeDesc::FLOAT, img.pixels.data());
+  }
   // close() flushes the file; its failure (disk full) also means an incomplete image.
   ok = out->close() && ok;
   if (!ok) {

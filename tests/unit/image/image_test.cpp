@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -214,6 +216,68 @@ TEST_F(ImageFiles, Tiff8And16BitRoundTrip) {
   EXPECT_EQ(r16.verdict, Verdict::match) << image::to_string(r16);
   EXPECT_LT(r16.max_abs, r8.max_abs);
   EXPECT_EQ(files(), (std::vector<std::string>{"out16.tiff", "out8.tif"}));
+}
+
+// 8-bit TIFF is converted by image::write itself, other 8-bit formats by OpenImageIO: the same
+// floats must give the same bytes, including the rounding boundaries (a few ulps either side of
+// (k + 0.5) / 255), out-of-range values, infinities and NaN.
+TEST_F(ImageFiles, Tiff8BitCodesAreOpenImageIOs) {
+  std::vector<float> values = {0.0f,
+                               -0.0f,
+                               std::numeric_limits<float>::denorm_min(),
+                               -1.0f,
+                               1.0f,
+                               std::nextafter(1.0f, 2.0f),
+                               2.0f,
+                               1e30f,
+                               -1e30f,
+                               std::numeric_limits<float>::max(),
+                               std::numeric_limits<float>::lowest(),
+                               std::numeric_limits<float>::infinity(),
+                               -std::numeric_limits<float>::infinity(),
+                               std::numeric_limits<float>::quiet_NaN()};
+  for (int k = 0; k <= 255; ++k) {
+    for (const float centre :
+         {(static_cast<float>(k) + 0.5f) / 255.0f, static_cast<float>(k) / 255.0f}) {
+      float lo = centre, hi = centre;
+      values.push_back(centre);
+      for (int step = 0; step < 6; ++step) {
+        lo = std::nextafter(lo, -1.0f);
+        hi = std::nextafter(hi, 2.0f);
+        values.push_back(lo);
+        values.push_back(hi);
+      }
+    }
+  }
+  uint32_t state = 12345;
+  while (values.size() % 3 != 0 || values.size() < 30000) {
+    state = state * 1664525u + 1013904223u;
+    values.push_back(-0.1f + 1.2f * static_cast<float>(state >> 8) / 16777216.0f);
+  }
+  Image img(static_cast<int>(values.size() / 3), 1, 3);
+  img.pixels = values;
+  WriteOptions o;
+  o.type = PixelType::uint8;
+  image::write(path("ours.tif"), img, o);
+  image::write(path("oiio.png"), img, o);
+  const Image ours = image::read(path("ours.tif"));
+  const Image oiio = image::read(path("oiio.png"));
+  ASSERT_EQ(ours.pixels.size(), values.size());
+  ASSERT_EQ(oiio.pixels.size(), values.size());
+  size_t differing = 0;
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (ours.pixels[i] != oiio.pixels[i]) {
+      if (++differing <= 5) {
+        ADD_FAILURE() << "value " << values[i] << " (#" << i << "): tiff " << ours.pixels[i] * 255
+                      << ", png " << oiio.pixels[i] * 255;
+      }
+    }
+  }
+  EXPECT_EQ(differing, 0u);
+  // Spot checks of the rule itself.
+  EXPECT_EQ(ours.pixels[13], 0.0f);  // NaN
+  EXPECT_EQ(ours.pixels[11], 1.0f);  // +inf
+  EXPECT_EQ(ours.pixels[12], 0.0f);  // -inf
 }
 
 TEST_F(ImageFiles, TiffFloatRoundTripIsExact) {
