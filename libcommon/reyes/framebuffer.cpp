@@ -306,15 +306,10 @@ void BucketRenderer::render_bucket(int bucket, RenderStats& local, BucketHider& 
 
 namespace {
 
-// Four float lanes (GCC vector extensions): lane by lane IEEE single precision, the same bits
-// as the scalar expressions.
-using f4 = float __attribute__((vector_size(16)));
-
-inline f4 load4(const float* p) {
-  f4 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
+// Eight float lanes (GCC vector extensions; two halves without AVX): lane by lane IEEE single
+// precision, the same bits as the scalar expressions. Only in local variables: no function
+// takes or returns one.
+using f8 = float __attribute__((vector_size(32)));
 
 }  // namespace
 
@@ -323,11 +318,9 @@ void BucketRenderer::filter_color(const BucketHider& hider, const int* xs, int y
                                   double* wsum) const {
   const int ox_count = 2 * margin_x_ + 1;
   const size_t offsets = static_cast<size_t>(ox_count) * static_cast<size_t>(2 * margin_y_ + 1);
-  f4 lo[K];
-  f4 hi[K];
+  f8 sum[K];
   for (int k = 0; k < K; ++k) {
-    lo[k] = f4{0, 0, 0, 0};
-    hi[k] = f4{0, 0, 0, 0};
+    sum[k] = f8{};
     wsum[k] = 0;
   }
   for (int oy = -margin_y_; oy <= margin_y_; ++oy) {
@@ -354,27 +347,22 @@ void BucketRenderer::filter_color(const BucketHider& hider, const int* xs, int y
       for (; i < common; ++i) {
         for (int k = 0; k < K; ++k) {
           const WeightEntry& e = list[k][i];
-          const f4 w = {e.weight, e.weight, e.weight, e.weight};
-          const float* v = samples[k] + e.offset;
-          lo[k] += w * load4(v);
-          hi[k] += w * load4(v + 4);
+          f8 v;
+          std::memcpy(&v, samples[k] + e.offset, sizeof v);
+          sum[k] += e.weight * v;
         }
       }
       for (int k = 0; k < K; ++k) {
         for (size_t j = i; j < count[k]; ++j) {
           const WeightEntry& e = list[k][j];
-          const f4 w = {e.weight, e.weight, e.weight, e.weight};
-          const float* v = samples[k] + e.offset;
-          lo[k] += w * load4(v);
-          hi[k] += w * load4(v + 4);
+          f8 v;
+          std::memcpy(&v, samples[k] + e.offset, sizeof v);
+          sum[k] += e.weight * v;
         }
       }
     }
   }
-  for (int k = 0; k < K; ++k) {
-    std::memcpy(c[k], &lo[k], sizeof lo[k]);
-    std::memcpy(c[k] + 4, &hi[k], sizeof hi[k]);
-  }
+  for (int k = 0; k < K; ++k) std::memcpy(c[k], &sum[k], sizeof sum[k]);
 }
 
 void BucketRenderer::finish_pixel(Framebuffer& fb, const BucketHider& hider, int x, int y,
