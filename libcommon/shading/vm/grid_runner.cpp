@@ -5,13 +5,16 @@
 #include <cstdint>
 #include <cstring>
 
+#include "base/default_init.h"
+
 namespace shading::vm {
 
 struct GridRunner::Light {
   const Instance* instance = nullptr;
   std::unique_ptr<Machine> machine;
-  std::vector<float> position;  // the Ps of the cached run
-  std::vector<float> unit;      // normalize(-L) per point
+  // Sized without being zeroed (evaluate writes every float): a runner lives for one grid.
+  std::vector<float, base::DefaultInitAllocator<float>> position;  // the Ps of the cached run
+  std::vector<float, base::DefaultInitAllocator<float>> unit;      // normalize(-L) per point
   bool valid = false;
   LightSample sample;
 };
@@ -35,6 +38,36 @@ bool loads(const Shader& sh, Global g) {
       return grid || sh.reads(g);
     default:
       return sh.reads(g);
+  }
+}
+
+// The per-point globals load_globals gives a shader (those loads() says it reads), and where
+// they come from.
+struct LoadedGlobal {
+  Global global;
+  std::vector<float> GridGlobals::*data;
+  int per;  // floats per point
+};
+constexpr LoadedGlobal kLoaded[] = {
+    {Global::P, &GridGlobals::P, 3},       {Global::N, &GridGlobals::N, 3},
+    {Global::Ng, &GridGlobals::Ng, 3},     {Global::dPdu, &GridGlobals::dPdu, 3},
+    {Global::dPdv, &GridGlobals::dPdv, 3}, {Global::dPdtime, &GridGlobals::dPdtime, 3},
+    {Global::I, &GridGlobals::I, 3},       {Global::Cs, &GridGlobals::Cs, 3},
+    {Global::Os, &GridGlobals::Os, 3},     {Global::u, &GridGlobals::u, 1},
+    {Global::v, &GridGlobals::v, 1},       {Global::du, &GridGlobals::du, 1},
+    {Global::dv, &GridGlobals::dv, 1},     {Global::s, &GridGlobals::s, 1},
+    {Global::t, &GridGlobals::t, 1}};
+
+// Tells a new machine what the runner writes in full before each of its runs (put() writes
+// every float), which its reset() therefore need not zero: the globals load_globals gives it
+// and, for a surface or atmosphere (`results`), Ci and Oi.
+void claim_written(Machine& m, bool results) {
+  for (const LoadedGlobal& l : kLoaded) {
+    if (loads(m.shader(), l.global)) m.written_by_caller(l.global);
+  }
+  if (results) {
+    m.written_by_caller(Global::Ci);
+    m.written_by_caller(Global::Oi);
   }
 }
 
@@ -86,14 +119,17 @@ GridGlobals GridGlobals::harness_default(int usize, int vsize) {
 
 GridRunner::GridRunner(const ShaderSet& shaders, int usize, int vsize, MachineCache* cache)
     : set_(shaders), usize_(std::max(1, usize)), vsize_(std::max(1, vsize)), cache_(cache) {
-  auto make = [&](const Instance* inst) -> std::unique_ptr<Machine> {
+  auto make = [&](const Instance* inst, bool results) -> std::unique_ptr<Machine> {
     if (inst == nullptr) return nullptr;
-    if (cache_ != nullptr) return cache_->take(inst->shader, usize_, vsize_);
-    return std::make_unique<Machine>(inst->shader, usize_, vsize_);
+    std::unique_ptr<Machine> m = cache_ != nullptr
+                                     ? cache_->take(inst->shader, usize_, vsize_)
+                                     : std::make_unique<Machine>(inst->shader, usize_, vsize_);
+    claim_written(*m, results);
+    return m;
   };
-  displacement_ = make(set_.displacement);
-  surface_ = make(set_.surface);
-  atmosphere_ = make(set_.atmosphere);
+  displacement_ = make(set_.displacement, false);
+  surface_ = make(set_.surface, true);
+  atmosphere_ = make(set_.atmosphere, true);
   for (const Instance* inst : set_.lights) {
     if (inst == nullptr) continue;
     auto l = std::make_unique<Light>();
@@ -163,20 +199,29 @@ inline void copy3(const float* from, float* to) {
 }
 
 // Copies a per-point array (`per` floats per point) into a global's storage; a uniform global
-// takes point 0. Missing storage or data is skipped (zero stays).
-void put(builtins::Value v, const std::vector<float>& data, int per, int n) {
-  if (v.f == nullptr || data.size() < static_cast<size_t>(per)) return;
+// takes point 0. Every float of the storage is written: missing data (an empty array, or fewer
+// floats per point than the global has) gives zeros, so the machine need not zero it first
+// (Machine::written_by_caller).
+template <typename Floats>
+void put(builtins::Value v, const Floats& data, int per, int n) {
+  if (v.f == nullptr) return;
   const int floats = v.type.floats();
+  const int copies = v.type.is_varying() ? n : 1;
+  if (data.size() < static_cast<size_t>(per)) {
+    for (int i = 0; i < copies; ++i) std::fill_n(v.at(i), floats, 0.0f);
+    return;
+  }
   const bool full = data.size() >= static_cast<size_t>(per) * static_cast<size_t>(n);
   if (v.type.is_varying() && full && floats == per) {
     std::memcpy(v.f, data.data(), sizeof(float) * static_cast<size_t>(per) * n);
     return;
   }
-  const int copies = v.type.is_varying() ? n : 1;
   const int take = std::min(per, floats);
   for (int i = 0; i < copies; ++i) {
     const float* src = data.data() + (full ? static_cast<size_t>(i) * per : 0);
-    std::copy_n(src, take, v.at(i));
+    float* to = v.at(i);
+    std::copy_n(src, take, to);
+    std::fill(to + take, to + floats, 0.0f);
   }
 }
 
@@ -215,24 +260,9 @@ void GridRunner::load_globals(Machine& m, const GridGlobals& g) {
   const int n = g.npoints();
   const Shader& sh = m.shader();
   // Only what the shader reads (see loads()); the rest of its storage stays zero.
-  auto vec = [&](Global which, const std::vector<float>& data, int per) {
-    if (loads(sh, which)) put(m.global(which), data, per, n);
-  };
-  vec(Global::P, g.P, 3);
-  vec(Global::N, g.N, 3);
-  vec(Global::Ng, g.Ng, 3);
-  vec(Global::dPdu, g.dPdu, 3);
-  vec(Global::dPdv, g.dPdv, 3);
-  vec(Global::dPdtime, g.dPdtime, 3);
-  vec(Global::I, g.I, 3);
-  vec(Global::Cs, g.Cs, 3);
-  vec(Global::Os, g.Os, 3);
-  vec(Global::u, g.u, 1);
-  vec(Global::v, g.v, 1);
-  vec(Global::du, g.du, 1);
-  vec(Global::dv, g.dv, 1);
-  vec(Global::s, g.s, 1);
-  vec(Global::t, g.t, 1);
+  for (const LoadedGlobal& l : kLoaded) {
+    if (loads(sh, l.global)) put(m.global(l.global), g.*l.data, l.per, n);
+  }
   put_uniform(m.global(Global::E), g.E, 3, n);
   put_uniform(m.global(Global::time), &g.time, 1, n);
   put_uniform(m.global(Global::dtime), &g.dtime, 1, n);
@@ -378,7 +408,7 @@ const LightSample* GridRunner::evaluate(Light& l, const builtins::Value& positio
     same = a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
   }
   if (same) return &l.sample;
-  std::vector<float>& pos = l.position;
+  auto& pos = l.position;
   pos.resize(static_cast<size_t>(n) * 3);
   if (position.f == nullptr) {
     std::fill(pos.begin(), pos.end(), 0.0f);
@@ -392,11 +422,23 @@ const LightSample* GridRunner::evaluate(Light& l, const builtins::Value& positio
   if (!l.machine) {
     l.machine = cache_ != nullptr ? cache_->take(l.instance->shader, usize_, vsize_)
                                   : std::make_unique<Machine>(l.instance->shader, usize_, vsize_);
+    // Written below before every run: the loaded globals, P and (when it is put) Ps.
+    claim_written(*l.machine, false);
+    l.machine->written_by_caller(Global::P);
+    if (l.machine->shader().has_illuminate() || l.machine->shader().reads(Global::Ps))
+      l.machine->written_by_caller(Global::Ps);
   }
   Machine& m = *l.machine;
   m.reset();
   bind_parameters(*l.instance, m, {});
-  if (cur_ != nullptr) load_globals(m, *cur_);
+  if (cur_ != nullptr) {
+    load_globals(m, *cur_);
+  } else {
+    // No grid ran yet (evaluate_light before run()): the globals it would load are zero.
+    for (const LoadedGlobal& g : kLoaded) {
+      if (loads(m.shader(), g.global)) put(m.global(g.global), std::vector<float>{}, g.per, n);
+    }
+  }
   if (m.shader().has_illuminate() || m.shader().reads(Global::Ps))
     put(m.global(Global::Ps), pos, 3, n);
   // P of a non-area light: its origin in "current" space (shading.md 1.6).
@@ -417,7 +459,9 @@ const LightSample* GridRunner::evaluate(Light& l, const builtins::Value& positio
   l.valid = true;
   l.sample.L = m.global(Global::L).f;
   l.unit.resize(static_cast<size_t>(n) * 3);
-  if (l.sample.L != nullptr) {
+  if (l.sample.L == nullptr) {
+    std::fill(l.unit.begin(), l.unit.end(), 0.0f);
+  } else {
     // Every point without branches (the compiler vectorizes it): k = len > 0 ? -1 / len : 0
     // as a bit mask over the quotient, which is computed everywhere.
     const float* __restrict a = l.sample.L;

@@ -275,6 +275,31 @@ Machine::Machine(std::shared_ptr<const Shader> shader, int usize, int vsize)
       if (n == kGlobalNames[g]) known_[g] = k;
     }
   }
+  // Oi and Ol start at 1 (set_initial fills every float of them), so zeroing them first is
+  // work for nothing.
+  for (Global one : {Global::Oi, Global::Ol}) {
+    const int k = known_[static_cast<int>(one)];
+    if (k >= 0) cleared_[static_cast<size_t>(k)] = 0;
+  }
+  // Nor are the hidden globals (those the program does not name) that nothing reads in a
+  // shader of this kind: outside lights L, Cl, Ol and Ps (an illuminance loop only writes
+  // them); in lights Ci, Oi and I, and Ng, du and dv unless a builtin reads the grid (they reach
+  // builtins through the call context).
+  const bool light = p.kind == ShaderKind::light;
+  const Global unread_light[] = {Global::Ci, Global::Oi, Global::I};
+  const Global unread_light_grid[] = {Global::Ng, Global::du, Global::dv};
+  const Global unread_other[] = {Global::L, Global::Cl, Global::Ol, Global::Ps};
+  auto unread = [&](Global g) {
+    const int k = known_[static_cast<int>(g)];
+    if (k >= static_cast<int>(p.symbols.size())) cleared_[static_cast<size_t>(k)] = 0;
+  };
+  if (light) {
+    for (Global g : unread_light) unread(g);
+    if (!shader_->uses_grid())
+      for (Global g : unread_light_grid) unread(g);
+  } else {
+    for (Global g : unread_other) unread(g);
+  }
   layout(usize, vsize);
 }
 
@@ -349,6 +374,11 @@ builtins::Value Machine::global(std::string_view name) {
 builtins::Value Machine::named(std::string_view name) {
   int k = program().find_symbol(name);
   return k < 0 ? builtins::Value{} : value(k);
+}
+
+void Machine::written_by_caller(Global g) {
+  const int k = known_[static_cast<int>(g)];
+  if (k >= 0) cleared_[static_cast<size_t>(k)] = 0;
 }
 
 void Machine::reset() {

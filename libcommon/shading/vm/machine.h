@@ -197,12 +197,18 @@ class Machine final : public builtins::ShaderHooks {
   }
   // Storage of the symbol `name` (any kind), or Value{}.
   builtins::Value named(std::string_view name);
+  // Promises that the caller writes every float of global `g` after each reset() (or resize())
+  // and before the next run(), as GridRunner does with the globals it loads: reset() and
+  // resize() then leave that storage as it is instead of zeroing it. Nothing for a global the
+  // machine does not hold.
+  void written_by_caller(Global g);
 
   // Resets symbols to their initial state: constants, zeroed variables, Ci = 0, Oi = 1,
-  // Cl = 0, Ol = 1.
+  // Cl = 0, Ol = 1 (but for the globals written_by_caller() names).
   void reset();
-  // Makes the storage usize × vsize points and resets it, every symbol zeroed (temporaries
-  // too), as a new Machine of that size: what an earlier grid left never shows through.
+  // Makes the storage usize × vsize points and resets it as a new Machine of that size: what an
+  // earlier grid left never shows through (the temporaries of a shader without derivatives,
+  // written before they are read, and the globals written_by_caller() names are not zeroed).
   // Keeps the allocation when it is large enough.
   void resize(int usize, int vsize);
   // Runs the parameter-default code (Program::init) for parameter `param` (index in params).

@@ -48,7 +48,7 @@ const char* kConditional =
     "surface s(float k = 2) { float x; if (u > 0.5) x = k; Ci = color(x, s, t); Oi = 0.5; }";
 
 // Every symbol's storage of `a` equals that of `b` bit for bit (both usize × vsize), but for
-// the temporaries of a shader without derivatives.
+// the temporaries of a shader without derivatives, and so do the hidden globals it can read.
 void expect_same_storage(vm::Machine& a, vm::Machine& b) {
   ASSERT_EQ(a.npoints(), b.npoints());
   const int n = a.npoints();
@@ -65,7 +65,9 @@ void expect_same_storage(vm::Machine& a, vm::Machine& b) {
       EXPECT_EQ(std::memcmp(va.f, vb.f, bytes), 0) << a.program().symbols[k].name;
     }
   }
-  for (const char* g : {"Ci", "Oi", "L", "Cl", "Ol", "P", "du"}) {
+  // The hidden globals a surface reads (lighting reads P, derivatives du); its hidden L, Cl
+  // and Ol are only ever written (by illuminance loops) and are not reset.
+  for (const char* g : {"Ci", "Oi", "P", "du"}) {
     const builtins::Value va = a.global(g);
     const builtins::Value vb = b.global(g);
     ASSERT_EQ(va.f == nullptr, vb.f == nullptr);
@@ -151,6 +153,37 @@ TEST(VmMachineCache, RunnerResultsDoNotDependOnEarlierGrids) {
     EXPECT_NE(runner.light_machine(0), nullptr) << "the light ran";
   }
   EXPECT_EQ(cache.size(), 2u) << "the runner gave its surface and light machines back";
+}
+
+// The runner writes the globals it loads in full, so a machine does not zero them between
+// grids (Machine::written_by_caller): a global an earlier grid had and this one lacks (an empty
+// array) must still read as zero, in the surface and in its light.
+TEST(VmMachineCache, GlobalsAGridLacksReadAsZero) {
+  Compiled c;
+  vm::ShaderSet set;
+  set.surface = c.make("surface s() { Ci = color(s, t, 0) + Cs; illuminance(P) { Ci += Cl; } }");
+  set.lights.push_back(c.make("light l() { solar() { Cl = color(0, 0, t); } }"));
+  ASSERT_TRUE(set.surface && set.lights[0]);
+  vm::MachineCache cache;
+  for (bool lacking : {false, true, false}) {
+    vm::GridRunner runner(set, 4, 3, &cache);
+    auto g = vm::GridGlobals::harness_default(4, 3);
+    if (lacking) {
+      g.s.clear();
+      g.t.clear();
+      g.Cs.clear();
+    }
+    ASSERT_TRUE(runner.run(g, c.options()));
+    for (int k = 0; k < 12; ++k) {
+      const float s = lacking ? 0.0f : g.u[static_cast<size_t>(k)];
+      const float t = lacking ? 0.0f : g.v[static_cast<size_t>(k)];
+      const float cs = lacking ? 0.0f : 1.0f;
+      EXPECT_EQ(runner.Ci()[3 * k], s + cs) << lacking << " point " << k;
+      EXPECT_EQ(runner.Ci()[3 * k + 1], t + cs) << lacking << " point " << k;
+      EXPECT_EQ(runner.Ci()[3 * k + 2], cs + t) << lacking << " point " << k;
+    }
+  }
+  EXPECT_EQ(cache.size(), 2u);
 }
 
 }  // namespace
