@@ -373,29 +373,32 @@ void BucketRenderer::finish_pixel(Framebuffer& fb, const BucketHider& hider, int
   const int aov_channels = fb.channels - sample_layout::aovs;
   for (int ch = 0; ch < aov_channels; ++ch) out[sample_layout::aovs + ch] = aov[ch] * inv;
   // Depth comes from the pixel's own samples, never through the colour filter (5.8).
+  // The pixel's samples lie stride() floats apart (BucketHider::resolved).
   const int n = pattern_.per_pixel();
-  float depth = settings_.depth_filter == DepthFilter::max ? -FLT_MAX : FLT_MAX;
-  double dsum = 0;
-  int dcount = 0;
-  for (int s = 0; s < n; ++s) {
-    const float z = hider.resolved(x, y, s)[sample_layout::depth];
-    switch (settings_.depth_filter) {
-      case DepthFilter::min:
-        depth = std::min(depth, z);
-        break;
-      case DepthFilter::max:
-        depth = std::max(depth, z);
-        break;
-      case DepthFilter::average:
-        if (z != FLT_MAX) {
-          dsum += z;
+  const size_t stride = static_cast<size_t>(hider.stride());
+  const float* z = hider.resolved(x, y, 0) + sample_layout::depth;
+  float depth = FLT_MAX;
+  switch (settings_.depth_filter) {
+    case DepthFilter::min:
+      for (int s = 0; s < n; ++s) depth = std::min(depth, z[static_cast<size_t>(s) * stride]);
+      break;
+    case DepthFilter::max:
+      depth = -FLT_MAX;
+      for (int s = 0; s < n; ++s) depth = std::max(depth, z[static_cast<size_t>(s) * stride]);
+      break;
+    case DepthFilter::average: {
+      double dsum = 0;
+      int dcount = 0;
+      for (int s = 0; s < n; ++s) {
+        const float zs = z[static_cast<size_t>(s) * stride];
+        if (zs != FLT_MAX) {
+          dsum += zs;
           ++dcount;
         }
-        break;
+      }
+      depth = dcount > 0 ? static_cast<float>(dsum / dcount) : FLT_MAX;
+      break;
     }
-  }
-  if (settings_.depth_filter == DepthFilter::average) {
-    depth = dcount > 0 ? static_cast<float>(dsum / dcount) : FLT_MAX;
   }
   out[sample_layout::depth] = depth;
   out[sample_layout::depth + 1] = 0.0f;  // the padding (the framebuffer is not zeroed)
