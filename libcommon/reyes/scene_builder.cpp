@@ -83,12 +83,14 @@ shading::TypeSpec type_of(const geom::GridVar& v) {
 }
 
 void flatten(const std::vector<Imath::V3f>& in, std::vector<float>& out) {
-  out.resize(in.size() * 3);
-  for (size_t i = 0; i < in.size(); ++i) {
-    out[3 * i] = in[i].x;
-    out[3 * i + 1] = in[i].y;
-    out[3 * i + 2] = in[i].z;
+  // A V3f is its three floats (getValue()): one copy, without zeroing `out` first.
+  static_assert(sizeof(Imath::V3f) == 3 * sizeof(float));
+  if (in.empty()) {
+    out.clear();
+    return;
   }
+  const float* first = in.front().getValue();
+  out.assign(first, first + 3 * in.size());
 }
 
 reyes::Quantizer quantizer(const state::Quantizer& q) {
