@@ -283,10 +283,11 @@ Machine::Machine(std::shared_ptr<const Shader> shader, int usize, int vsize)
   }
   // Nor are the hidden globals (those the program does not name) that nothing reads in a
   // shader of this kind: outside lights L, Cl, Ol and Ps (an illuminance loop only writes
-  // them); in lights Ci, Oi and I, and Ng, du and dv unless a builtin reads the grid (they reach
-  // builtins through the call context).
+  // them); in lights Ci, Oi and I, Ps unless an illuminate statement reads it, and Ng, du and dv
+  // unless a builtin reads the grid (they reach builtins through the call context). A light's
+  // hidden L is read only where the light reached (lit()), where illuminate or solar wrote it.
   const bool light = p.kind == ShaderKind::light;
-  const Global unread_light[] = {Global::Ci, Global::Oi, Global::I};
+  const Global unread_light[] = {Global::Ci, Global::Oi, Global::I, Global::L};
   const Global unread_light_grid[] = {Global::Ng, Global::du, Global::dv};
   const Global unread_other[] = {Global::L, Global::Cl, Global::Ol, Global::Ps};
   auto unread = [&](Global g) {
@@ -297,6 +298,7 @@ Machine::Machine(std::shared_ptr<const Shader> shader, int usize, int vsize)
     for (Global g : unread_light) unread(g);
     if (!shader_->uses_grid())
       for (Global g : unread_light_grid) unread(g);
+    if (!shader_->has_illuminate()) unread(Global::Ps);
   } else {
     for (Global g : unread_other) unread(g);
   }
