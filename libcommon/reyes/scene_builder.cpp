@@ -544,7 +544,11 @@ void SceneBuilder::Impl::render_world() {
     // ones computed after shading): a grid the hider would drop entirely is not shaded, as
     // PRMan does for back-facing grids (its printf text and messages are not produced).
     // Behind the eye, projections are not usable: such grids are always shaded.
-    ShadedGrid sg = ShadedGrid::sized(g.usize, g.vsize);
+    // P is made here; Ci and Oi are the runner's, copied whole once it ran.
+    ShadedGrid sg;
+    sg.usize = g.usize;
+    sg.vsize = g.vsize;
+    sg.p.resize(sg.vertex_count() * 3);
     const bool projected = cull != FaceCull::none && ish.fixed_p && !decision.crosses_near;
     if (projected) {
       for (size_t i = 0; i < g.size(); ++i) {
@@ -583,12 +587,11 @@ void SceneBuilder::Impl::render_world() {
     gl.s = std::move(g.s);
     gl.t = std::move(g.t);
     if (runner.needs(Global::I)) {
-      gl.I.resize(3 * n);
-      for (size_t i = 0; i < n; ++i) {
-        // Orthographic: rays run along the view axis (shading.md 6.2).
-        gl.I[3 * i] = perspective ? g.P[i].x : 0;
-        gl.I[3 * i + 1] = perspective ? g.P[i].y : 0;
-        gl.I[3 * i + 2] = g.P[i].z;
+      // I = P - E with the eye at the origin; orthographic rays run along the view axis
+      // (shading.md 6.2).
+      gl.I = gl.P;
+      if (!perspective) {
+        for (size_t i = 0; i < n; ++i) gl.I[3 * i] = gl.I[3 * i + 1] = 0;
       }
     }
     auto colour = [&](Global which, const char* name, const std::array<float, 3>& constant,
@@ -648,11 +651,9 @@ void SceneBuilder::Impl::render_world() {
         sg.p[3 * i + 1] = pr.y;
       }
       sg.p[3 * i + 2] = pc.z;
-      for (int c = 0; c < 3; ++c) {
-        sg.ci[3 * i + c] = ci[3 * i + c];
-        sg.oi[3 * i + c] = oi[3 * i + c];
-      }
     }
+    sg.ci = ci;  // 3 floats per vertex, like P
+    sg.oi = oi;
     sg.matte = a.matte;
     sg.interpolation =
         a.smooth_shading ? ShadingInterpolation::smooth : ShadingInterpolation::constant;
