@@ -3,6 +3,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -99,10 +100,18 @@ void write(const std::string& path, const Image& img, const WriteOptions& option
   }
   bool ok = false;
   if (out->spec().format == OIIO::TypeDesc::UINT8 && std::strcmp(out->format_name(), "tiff") == 0) {
-    // TIFF stores associated alpha as it is, so the bytes are all OpenImageIO would make.
-    std::vector<uint8_t> bytes(img.pixels.size());
-    to_uint8(img.pixels.data(), bytes.data(), bytes.size());
-    ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
+    // TIFF stores associated alpha as it is, so the bytes are all OpenImageIO would make. A
+    // band of rows at a time: the 8-bit copy stays small beside the float image.
+    const size_t row = static_cast<size_t>(img.width) * static_cast<size_t>(img.channels);
+    constexpr int kBand = 64;
+    std::vector<uint8_t> bytes(row * static_cast<size_t>(std::min(kBand, img.height)));
+    ok = true;
+    for (int y = 0; ok && y < img.height; y += kBand) {
+      const int y1 = std::min(img.height, y + kBand);
+      to_uint8(img.pixels.data() + static_cast<size_t>(y) * row, bytes.data(),
+               static_cast<size_t>(y1 - y) * row);
+      ok = out->write_scanlines(y, y1, 0, OIIO::TypeDesc::UINT8, bytes.data());
+    }
   } else {
     ok = out->write_image(OIIO::TypeDesc::FLOAT, img.pixels.data());
   }

@@ -250,11 +250,13 @@ TEST_F(ImageFiles, Tiff8BitCodesAreOpenImageIOs) {
     }
   }
   uint32_t state = 12345;
-  while (values.size() % 3 != 0 || values.size() < 30000) {
+  // 100 pixels a row and more than one band of 64 rows (image::write converts by bands).
+  while (values.size() % 300 != 0 || values.size() < 30000) {
     state = state * 1664525u + 1013904223u;
     values.push_back(-0.1f + 1.2f * static_cast<float>(state >> 8) / 16777216.0f);
   }
-  Image img(static_cast<int>(values.size() / 3), 1, 3);
+  Image img(100, static_cast<int>(values.size() / 300), 3);
+  ASSERT_GT(img.height, 64);
   img.pixels = values;
   WriteOptions o;
   o.type = PixelType::uint8;
