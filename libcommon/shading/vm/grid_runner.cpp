@@ -58,6 +58,12 @@ constexpr LoadedGlobal kLoaded[] = {
     {Global::dv, &GridGlobals::dv, 1},     {Global::s, &GridGlobals::s, 1},
     {Global::t, &GridGlobals::t, 1}};
 
+// Whether evaluate() gives a light Ps (the surface position): its illuminate statements read
+// it, or the program names it.
+bool gets_ps(const Shader& sh) {
+  return sh.has_illuminate() || sh.reads(Global::Ps);
+}
+
 // Tells a new machine what the runner writes in full before each of its runs (put() writes
 // every float), which its reset() therefore need not zero: the globals load_globals gives it
 // and, for a surface or atmosphere (`results`), Ci and Oi.
@@ -425,8 +431,7 @@ const LightSample* GridRunner::evaluate(Light& l, const builtins::Value& positio
     // Written below before every run: the loaded globals, P and (when it is put) Ps.
     claim_written(*l.machine, false);
     l.machine->written_by_caller(Global::P);
-    if (l.machine->shader().has_illuminate() || l.machine->shader().reads(Global::Ps))
-      l.machine->written_by_caller(Global::Ps);
+    if (gets_ps(l.machine->shader())) l.machine->written_by_caller(Global::Ps);
   }
   Machine& m = *l.machine;
   m.reset();
@@ -439,8 +444,7 @@ const LightSample* GridRunner::evaluate(Light& l, const builtins::Value& positio
       if (loads(m.shader(), g.global)) put(m.global(g.global), std::vector<float>{}, g.per, n);
     }
   }
-  if (m.shader().has_illuminate() || m.shader().reads(Global::Ps))
-    put(m.global(Global::Ps), pos, 3, n);
+  if (gets_ps(m.shader())) put(m.global(Global::Ps), pos, 3, n);
   // P of a non-area light: its origin in "current" space (shading.md 1.6).
   const Imath::M44f& sm = l.instance->shader_to_current;
   const float origin[3] = {sm[3][0], sm[3][1], sm[3][2]};
