@@ -35,6 +35,16 @@ target_link_options(ribkit_image PRIVATE
   -Wl,--version-script=${CMAKE_SOURCE_DIR}/cmake/ribkit_image.map -Wl,--no-undefined)
 set_property(TARGET ribkit_image APPEND PROPERTY LINK_DEPENDS
              ${CMAKE_SOURCE_DIR}/cmake/ribkit_image.map)
+# Beside it, the order in which image::ModuleBackend loads its libraries first
+# (image::preload_list_path), made from what ldd resolves for it.
+find_program(RIBKIT_LDD ldd)
+find_program(RIBKIT_READELF NAMES ${CMAKE_READELF} readelf)
+add_custom_command(TARGET ribkit_image POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -DMODULE=$<TARGET_FILE:ribkit_image>
+          -DOUT=${CMAKE_BINARY_DIR}/lib/ribkit_image.preload -DLDD=${RIBKIT_LDD}
+          -DREADELF=${RIBKIT_READELF} -P ${CMAKE_SOURCE_DIR}/cmake/module_preload.cmake
+  COMMENT "Listing the libraries ribkit_image.so loads"
+  VERBATIM)
 
 # The standard shaders' source, embedded (shading/front/standard_shaders.h).
 file(GLOB standard_shader_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.sl)

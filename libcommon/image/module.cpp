@@ -2,11 +2,36 @@
 
 #include <dlfcn.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <system_error>
 #include <utility>
 
 namespace image {
+
+namespace {
+
+// Loads, in order, the libraries listed in `list` (see preload_list_path()); a line that fails
+// to load is skipped: the module's own dlopen loads whatever is left, as it would anyway. The
+// handles are not kept: the module holds the libraries from then on, and it is never unloaded.
+void preload(const std::string& list) {
+  // The list holds the paths resolved when the module was built; a library path set for this
+  // run must decide instead.
+  if (const char* lib_path = std::getenv("LD_LIBRARY_PATH"); lib_path && *lib_path) return;
+  std::ifstream in(list);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (!dlopen(line.c_str(), RTLD_NOW | RTLD_LOCAL)) dlerror();  // clears the error
+  }
+}
+
+}  // namespace
+
+std::string preload_list_path(const std::string& module) {
+  return std::filesystem::path(module).replace_extension(".preload").string();
+}
 
 ModuleBackend::ModuleBackend(std::string path)
     : path_(std::move(path)), loaded_(std::async(std::launch::async, load, path_).share()) {}
@@ -32,6 +57,7 @@ ModuleBackend::Loaded ModuleBackend::load(const std::string& path) {
     result.error = "no such file (render needs it beside its binary: build/lib/ribkit_image.so)";
     return result;
   }
+  preload(preload_list_path(path));
   // RTLD_LOCAL: OpenImageIO's symbols serve this module only. RTLD_NOW: a broken installation
   // shows here, not at the first call. RTLD_LAZY would save little: 174 of the 259 libraries
   // are linked BIND_NOW and ignore it (168 k relocations against 154 k, ~20 of ~230 ms CPU).

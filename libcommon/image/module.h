@@ -60,6 +60,15 @@ class ModuleBackend final : public Backend {
   mutable std::atomic<bool> used_{false};  // whether loaded() was called (the shutdown's `used`)
 };
 
+// The list of libraries loaded before the module at `module`: "<its directory>/<its name
+// without .so>.preload", written by the build (cmake/module_preload.cmake), one absolute path a
+// line, each library after those it needs; '#' starts a comment line. Loaded that way, each
+// library's relocations look symbols up among its own dependencies, not among the ~260 the
+// module brings in: ~210 → ~140 ms of CPU for OpenImageIO's. A missing list, a missing library
+// or one that fails to load on its own leaves the rest to the module's dlopen, and the list is
+// not used when LD_LIBRARY_PATH is set (it could name other copies of those libraries).
+std::string preload_list_path(const std::string& module);
+
 // Where the build puts the module for the running program: "<directory of
 // /proc/self/exe>/../lib/ribkit_image.so" ("" when /proc/self/exe cannot be read).
 std::string module_path();

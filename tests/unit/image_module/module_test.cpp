@@ -8,6 +8,7 @@
 #include <fstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "image/backend.h"
 #include "image/image.h"
@@ -160,6 +161,54 @@ TEST_F(ModuleTest, WithoutAModuleEveryMapReadsAsMissing) {
   EXPECT_EQ(out[0], 0.125f);
   EXPECT_EQ(out[1], 0.125f);
   EXPECT_FALSE(maps.info("any.tx").has_value());
+}
+
+// The libraries listed in a preload file are only a head start: paths that do not exist or are
+// not shared objects are passed over, and the module still loads and works.
+TEST_F(ModuleTest, APreloadListThatCannotBeLoadedLeavesTheLoadToTheModule) {
+  const std::string copy = file("ribkit_image.so");
+  fs::copy_file(kModule, copy);
+  std::ofstream(file("not_a_library.so")) << "not an ELF file\n";
+  std::ofstream(image::preload_list_path(copy))
+      << "# a comment\n\n"
+      << file("missing/libnothing.so.1") << "\n"
+      << file("not_a_library.so") << "\nrelative/libalso_missing.so\n";
+  const image::ModuleBackend module(copy);
+  module.write(file("ramp.exr"), ramp(), {});
+  const image::Image back = module.read(file("ramp.exr"));
+  ASSERT_EQ(back.width, 3);
+  EXPECT_EQ(back.pixels, ramp().pixels);
+}
+
+// The build's list: existing absolute paths, each library after those it needs (two pairs
+// that are known to depend: OpenImageIO on its Util library, OpenEXR on Imath).
+TEST(ModulePreload, TheBuildListsDependenciesFirst) {
+  const std::string list = image::preload_list_path(kModule);
+  std::ifstream in(list);
+  ASSERT_TRUE(in) << list;
+  std::vector<std::string> libs;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    EXPECT_EQ(line[0], '/') << line;
+    EXPECT_TRUE(fs::exists(line)) << line;
+    libs.push_back(line);
+  }
+  auto position = [&](const std::string& part) {
+    for (size_t k = 0; k < libs.size(); ++k)
+      if (fs::path(libs[k]).filename().string().rfind(part, 0) == 0) return static_cast<int>(k);
+    return -1;
+  };
+  const int oiio = position("libOpenImageIO.so");
+  const int util = position("libOpenImageIO_Util.so");
+  const int exr = position("libOpenEXR-");
+  const int imath = position("libImath-");
+  ASSERT_GE(oiio, 0);
+  ASSERT_GE(util, 0);
+  EXPECT_LT(util, oiio);
+  ASSERT_GE(exr, 0);
+  ASSERT_GE(imath, 0);
+  EXPECT_LT(imath, exr);
+  EXPECT_EQ(image::preload_list_path("/a/lib/ribkit_image.so"), "/a/lib/ribkit_image.preload");
 }
 
 TEST(ModulePath, IsTheLibFolderBesideTheBinaries) {
