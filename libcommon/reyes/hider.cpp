@@ -176,6 +176,13 @@ inline f4 splat(float x) {
 using f8 = float __attribute__((vector_size(32)));
 using i8 = int32_t __attribute__((vector_size(32)));
 
+// lanes_of[bits]: lane l set when bit l of `bits` is.
+[[maybe_unused]] constexpr i4 lanes_of[16] = {
+    {0, 0, 0, 0},   {-1, 0, 0, 0},   {0, -1, 0, 0},   {-1, -1, 0, 0},
+    {0, 0, -1, 0},  {-1, 0, -1, 0},  {0, -1, -1, 0},  {-1, -1, -1, 0},
+    {0, 0, 0, -1},  {-1, 0, 0, -1},  {0, -1, 0, -1},  {-1, -1, 0, -1},
+    {0, 0, -1, -1}, {-1, 0, -1, -1}, {0, -1, -1, -1}, {-1, -1, -1, -1}};
+
 // lanes_below[n]: lanes 0 … n − 1 set.
 constexpr i4 lanes_below[5] = {
     {0, 0, 0, 0}, {-1, 0, 0, 0}, {-1, -1, 0, 0}, {-1, -1, -1, 0}, {-1, -1, -1, -1}};
@@ -251,6 +258,39 @@ struct EdgeV {
   iv inside(fv e) const { return e > threshold; }
 };
 
+// For each lane whose bit is set in `bits`, its sample's (quarter q: qk[q] + lane % 4) depth,
+// sequence and record slot: what the per-lane stores would write, as masked stores where AVX2
+// has them.
+inline void store_opaque_lanes(unsigned bits, const size_t (&qk)[quarters], fv z, float* depth,
+                               uint64_t* sequences, uint32_t* slots, uint64_t sequence,
+                               uint32_t slot) {
+#if defined(__AVX2__)
+  const __m256i zs = reinterpret_cast<__m256i>(z);
+  const __m128i z_lo = _mm256_castsi256_si128(zs);
+  const __m128i z_hi = _mm256_extracti128_si256(zs, 1);
+  const __m256i seq = _mm256_set1_epi64x(static_cast<long long>(sequence));
+  const __m128i slot4 = _mm_set1_epi32(static_cast<int>(slot));
+  for (int q = 0; q < quarters; ++q) {
+    const __m128i mask = reinterpret_cast<__m128i>(lanes_of[(bits >> (4 * q)) & 15]);
+    _mm_maskstore_epi32(reinterpret_cast<int*>(depth + qk[q]), mask, q == 0 ? z_lo : z_hi);
+    _mm_maskstore_epi32(reinterpret_cast<int*>(slots + qk[q]), mask, slot4);
+    _mm256_maskstore_epi64(reinterpret_cast<long long*>(sequences + qk[q]),
+                           _mm256_cvtepi32_epi64(mask), seq);
+  }
+#else
+  float zl[vector_lanes];
+  std::memcpy(zl, &z, sizeof zl);
+  do {
+    const int l = std::countr_zero(bits);
+    bits &= bits - 1;
+    const size_t k = qk[l / 4] + static_cast<size_t>(l % 4);
+    depth[k] = zl[l];
+    sequences[k] = sequence;
+    slots[k] = slot;
+  } while (bits != 0);
+#endif
+}
+
 }  // namespace
 
 BucketHider::BucketHider(const HiderSettings& settings, const SamplePattern& pattern,
@@ -306,6 +346,7 @@ void BucketHider::reset(PixelRect region, SampleTrim trim) {
   prepared_ = false;
   fragments_.clear();
   fragment_aovs_.clear();
+  opaque_records_.clear();
   stats_ = {};
   peak_bytes_ = 0;
 }
@@ -323,7 +364,9 @@ void BucketHider::prepare() {
   const size_t stride = static_cast<size_t>(stride_);
   // Padded by 4 for the 4-wide loads at the end of the last row.
   depth_.assign(n + 4, INFINITY);
-  depth_sequence_.resize(n + 4);  // read only where depth_ is finite, i.e. after a write
+  // Read only where depth_ is finite, i.e. after a write.
+  depth_sequence_.resize(n + 4);
+  opaque_winner_.resize(n + 4);
   pixel_pattern_.resize(pixels);
   size_t at = 0;
   for (int y = region_.y0; y < region_.y1; ++y) {
@@ -441,6 +484,7 @@ template <bool Aovs>
   if (o[0] >= 1 && o[1] >= 1 && o[2] >= 1) {
     depth_[sample] = z;
     depth_sequence_[sample] = sequence;
+    opaque_winner_[sample] = kInResolved;
     // What resolve() would make of it alone (a matte cuts a hole: nothing but depth).
     float* r = resolved_.data() + out;
     const float a = matte ? 0.0f : 1.0f;
@@ -818,7 +862,7 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint64_t sequence) {
                                  0};
         static_assert(sample_layout::color == 0 && sample_layout::opacity == 3 &&
                       sample_layout::depth == 6 && sample_layout::aovs == 8);
-        float* const resolved = resolved_.data();
+        uint32_t record_slot = kInResolved;  // this micropolygon's in opaque_records_
         int ky = sy0;
         int kx = sx0;
         // Lanes of a quarter past sx1 need no mask: their columns' samples all lie beyond
@@ -882,31 +926,20 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint64_t sequence) {
             bits |= lower_sequence_lanes(level, qk);
           }
           if (bits == 0) continue;
-          float zl[vector_lanes];
-          std::memcpy(zl, &sz, sizeof zl);
-          // Per quarter: its records' row, column offsets and depths.
-          float* q_out[quarters];
-          const size_t* q_col[quarters];
-          float* q_depth[quarters];
-          for (int q = 0; q < quarters; ++q) {
-            q_out[q] = resolved + row_out[qy[q]];
-            q_col[q] = col_out + qx[q];
-            q_depth[q] = depth + qk[q];
-          }
           if (opaque) {
-            do {
-              const int l = std::countr_zero(bits);
-              bits &= bits - 1;
-              const int q = l / 4;
-              const int c = l % 4;
-              float* r = q_out[q] + q_col[q][c];
-              std::memcpy(r, record, sizeof record);
-              r[sample_layout::depth] = zl[l];
-              q_depth[q][c] = zl[l];
-              depth_sequence_[qk[q] + static_cast<size_t>(c)] = sequence;
-            } while (bits != 0);
+            // The values go to resolved_ in resolve(), from one record per micropolygon.
+            if (record_slot == kInResolved) {
+              record_slot = static_cast<uint32_t>(opaque_records_.size() / 8);
+              opaque_records_.insert(opaque_records_.end(), record, record + 8);
+            }
+            store_opaque_lanes(bits, qk, sz, depth, depth_sequence_.data(), opaque_winner_.data(),
+                               sequence, record_slot);
             continue;
           }
+          float zl[vector_lanes];
+          std::memcpy(zl, &sz, sizeof zl);
+          const size_t* q_col[quarters];
+          for (int q = 0; q < quarters; ++q) q_col[q] = col_out + qx[q];
           float w0l[vector_lanes];
           float w1l[vector_lanes];
           std::memcpy(w0l, &w0, sizeof w0l);
@@ -1040,8 +1073,9 @@ void BucketHider::resolve() {
     return a.micropolygon < b.micropolygon;
   });
   peak_bytes_ = (depth_.capacity() + sample_x_.capacity() + sample_y_.capacity() +
-                 fragment_aovs_.capacity() + resolved_.capacity()) *
+                 fragment_aovs_.capacity() + resolved_.capacity() + opaque_records_.capacity()) *
                     sizeof(float) +
+                opaque_winner_.capacity() * sizeof(uint32_t) +
                 (row_out_.capacity() + col_out_.capacity()) * sizeof(size_t) +
                 fragments_.capacity() * sizeof(Fragment) + pixel_pattern_.capacity() * sizeof(int) +
                 touched_.capacity();
@@ -1054,8 +1088,9 @@ void BucketHider::resolve() {
   nearest_set_.resize(settings_.aovs.size());
   aov_value_.resize(static_cast<size_t>(aov_floats_));
   // Samples of touched pixels no opaque fragment reached: empty (no colour, no opacity, depth
-  // FLT_MAX, AOVs 0) until the fragments below, if any, are composited over nothing. Untouched
-  // pixels are not written: resolved() and the filter know them empty.
+  // FLT_MAX, AOVs 0) until the fragments below, if any, are composited over nothing. Those an
+  // opaque fragment of add_grid's fast path reached: its record. Untouched pixels are not
+  // written: resolved() and the filter know them empty.
   {
     const f4 head = {0, 0, 0, 0};
     const f4 tail = {0, 0, FLT_MAX, 0};
@@ -1063,14 +1098,22 @@ void BucketHider::resolve() {
     const int ys = pattern_.ysamples();
     const int w = region_.width();
     const float* dz = depth_.data();
+    const uint32_t* winner = opaque_winner_.data();
     for (int ky = 0; ky < sub_h_; ++ky) {
       float* out_row = resolved_.data() + row_out_[static_cast<size_t>(ky)];
       const uint8_t* touched_row = touched_.data() + static_cast<size_t>(ky / ys * w);
-      for (int px = 0; px < w; ++px, dz += xs) {
+      for (int px = 0; px < w; ++px, dz += xs, winner += xs) {
         if (touched_row[px] == 0) continue;
         for (int si = 0; si < xs; ++si) {
-          if (dz[si] < INFINITY) continue;
           float* r = out_row + col_out_[static_cast<size_t>(px * xs + si)];
+          if (dz[si] < INFINITY) {
+            if (winner[si] != kInResolved) {
+              std::memcpy(r, opaque_records_.data() + static_cast<size_t>(winner[si]) * 8,
+                          8 * sizeof(float));
+              r[sample_layout::depth] = dz[si];
+            }
+            continue;
+          }
           store4(r, head);
           store4(r + 4, tail);
           if (aov_floats_ > 0) std::fill(r + sample_layout::aovs, r + stride_, 0.0f);

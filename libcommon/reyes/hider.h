@@ -212,10 +212,17 @@ class BucketHider {
   // sequence (valid where the depth is finite).
   std::vector<float> depth_;
   std::vector<uint64_t> depth_sequence_;
-  // resolved_ doubles as the opaque storage: an opaque fragment writes its final resolved
-  // values there at once ({c, 1, 1, 1, z} or, for a matte, {0, 0, 0, 0, 0, 0, z}), so that
-  // resolve() only visits samples with partly transparent fragments. The resolved offset of
-  // internal sample (kx, ky) is row_out_[ky] + col_out_[kx] (in floats).
+  // resolved_ doubles as the opaque storage: an opaque fragment's final resolved values
+  // ({c, 1, 1, 1, z} or, for a matte, {0, 0, 0, 0, 0, 0, z}) are known at once, so resolve()
+  // composites only the samples with partly transparent fragments. store() writes them there;
+  // add_grid's fast path, for a constant-coloured opaque micropolygon, appends its values once
+  // to opaque_records_ (8 floats, depth 0) and gives each sample it wins the record's index in
+  // opaque_winner_ (kInResolved: the values are in resolved_), and resolve() copies them in.
+  // Both are valid where depth_ is finite. The resolved offset of internal sample (kx, ky) is
+  // row_out_[ky] + col_out_[kx] (in floats).
+  static constexpr uint32_t kInResolved = UINT32_MAX;
+  std::vector<uint32_t> opaque_winner_;
+  std::vector<float> opaque_records_;
   std::vector<size_t> row_out_;
   std::vector<size_t> col_out_;
   bool opaque_sets_depth_ = true;  // an opaque fragment reaches zthreshold

@@ -157,9 +157,14 @@ TEST(Buckets, SampleMemoryIsBoundedByBucketSize) {
   };
   const size_t small = peak(32);
   const size_t large = peak(512);
-  EXPECT_EQ(small, large);
+  // The samples' storage is the same whatever the frame size. On top of it a bucket keeps one
+  // 8-float record per opaque micropolygon that won one of its samples (BucketHider's
+  // opaque_records_): the 16 × 16 micropolygons are 2.5 pixels wide in the small frame, so a
+  // bucket meets a few dozen of them, and one or two in the large one.
+  EXPECT_GE(small, large);
+  EXPECT_LE(small - large, 16u * 16u * 8 * sizeof(float));
   // (8 + 2)² pixels × 9 samples; well under 64 bytes per sample.
-  EXPECT_GT(small, 900u * 7 * sizeof(float));
+  EXPECT_GT(large, 900u * 7 * sizeof(float));
   EXPECT_LT(small, 900u * 64);
 }
 
