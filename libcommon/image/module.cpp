@@ -7,30 +7,60 @@
 #include <fstream>
 #include <system_error>
 #include <utility>
+#include <vector>
 
 namespace image {
 
 namespace {
 
-// Loads, in order, the libraries listed in `list` (see preload_list_path()); a line that fails
-// to load is skipped: the module's own dlopen loads whatever is left, as it would anyway. The
-// handles are not kept: the module holds the libraries from then on, and it is never unloaded.
+// Loads, in order, the libraries preload_libraries() keeps; one that fails to load is skipped:
+// the module's own dlopen loads whatever is left, as it would anyway. The handles are not kept:
+// the module holds the libraries from then on, and it is never unloaded.
 void preload(const std::string& list) {
-  // The list holds the paths resolved when the module was built; a library path set for this
-  // run must decide instead.
-  if (const char* lib_path = std::getenv("LD_LIBRARY_PATH"); lib_path && *lib_path) return;
-  std::ifstream in(list);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (!dlopen(line.c_str(), RTLD_NOW | RTLD_LOCAL)) dlerror();  // clears the error
-  }
+  for (const std::string& lib : preload_libraries(list, std::getenv("LD_LIBRARY_PATH")))
+    if (!dlopen(lib.c_str(), RTLD_NOW | RTLD_LOCAL)) dlerror();  // clears the error
 }
 
 }  // namespace
 
 std::string preload_list_path(const std::string& module) {
   return std::filesystem::path(module).replace_extension(".preload").string();
+}
+
+std::vector<std::string> preload_libraries(const std::string& list, const char* library_path) {
+  // The directories the dynamic loader searches first (an empty entry is the current one).
+  std::vector<std::filesystem::path> dirs;
+  if (library_path && *library_path) {
+    std::string dir;
+    for (const char* c = library_path;; ++c) {
+      if (*c == ':' || *c == ';' || *c == '\0') {
+        dirs.emplace_back(dir.empty() ? "." : dir);
+        dir.clear();
+        if (*c == '\0') break;
+      } else {
+        dir += *c;
+      }
+    }
+  }
+  std::vector<std::string> libs;
+  std::ifstream in(list);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    // The loader would find this name in a library path directory first, maybe another copy:
+    // left to the module's dlopen.
+    const std::filesystem::path name = std::filesystem::path(line).filename();
+    bool shadowed = false;
+    for (const auto& dir : dirs) {
+      std::error_code ec;
+      if (std::filesystem::exists(dir / name, ec)) {
+        shadowed = true;
+        break;
+      }
+    }
+    if (!shadowed) libs.push_back(line);
+  }
+  return libs;
 }
 
 ModuleBackend::ModuleBackend(std::string path)

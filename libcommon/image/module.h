@@ -8,6 +8,7 @@
 #include <atomic>
 #include <future>
 #include <string>
+#include <vector>
 
 #include "image/backend.h"
 
@@ -65,9 +66,14 @@ class ModuleBackend final : public Backend {
 // line, each library after those it needs; '#' starts a comment line. Loaded that way, each
 // library's relocations look symbols up among its own dependencies, not among the ~260 the
 // module brings in: ~210 → ~140 ms of CPU for OpenImageIO's. A missing list, a missing library
-// or one that fails to load on its own leaves the rest to the module's dlopen, and the list is
-// not used when LD_LIBRARY_PATH is set (it could name other copies of those libraries).
+// or one that fails to load on its own leaves the rest to the module's dlopen.
 std::string preload_list_path(const std::string& module);
+
+// The libraries of the preload list at path `list` to load, in its order: its lines but for
+// comments and empty ones, and but for those whose file name is also in a directory of
+// `library_path` (LD_LIBRARY_PATH, ':'-separated; null or "" for none), which the dynamic
+// loader would search first and might find another copy in. Empty when `list` is unreadable.
+std::vector<std::string> preload_libraries(const std::string& list, const char* library_path);
 
 // Where the build puts the module for the running program: "<directory of
 // /proc/self/exe>/../lib/ribkit_image.so" ("" when /proc/self/exe cannot be read).

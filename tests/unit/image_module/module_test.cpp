@@ -180,6 +180,25 @@ TEST_F(ModuleTest, APreloadListThatCannotBeLoadedLeavesTheLoadToTheModule) {
   EXPECT_EQ(back.pixels, ramp().pixels);
 }
 
+// Comments and empty lines are not libraries; a library whose file name is also in a
+// directory of LD_LIBRARY_PATH is left to the dynamic loader, which searches there first.
+TEST_F(ModuleTest, PreloadLeavesToTheLoaderWhatTheLibraryPathHolds) {
+  const std::string list = file("ribkit_image.preload");
+  std::ofstream(list) << "# a comment\n\n/usr/lib/libone.so.1\n/usr/lib/libtwo.so.2\n"
+                      << "/usr/lib/libthree.so.3\n";
+  fs::create_directories(dir_ / "own");
+  std::ofstream(file("own/libtwo.so.2")) << "another copy\n";
+  using List = std::vector<std::string>;
+  const List all = {"/usr/lib/libone.so.1", "/usr/lib/libtwo.so.2", "/usr/lib/libthree.so.3"};
+  EXPECT_EQ(image::preload_libraries(list, nullptr), all);
+  EXPECT_EQ(image::preload_libraries(list, ""), all);
+  EXPECT_EQ(image::preload_libraries(list, file("nowhere").c_str()), all);
+  const std::string path = file("nowhere") + ":" + file("own");
+  EXPECT_EQ(image::preload_libraries(list, path.c_str()),
+            (List{"/usr/lib/libone.so.1", "/usr/lib/libthree.so.3"}));
+  EXPECT_TRUE(image::preload_libraries(file("missing.preload"), nullptr).empty());
+}
+
 // The build's list: existing absolute paths, each library after those it needs (two pairs
 // that are known to depend: OpenImageIO on its Util library, OpenEXR on Imath).
 TEST(ModulePreload, TheBuildListsDependenciesFirst) {
