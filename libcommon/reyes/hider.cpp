@@ -346,7 +346,7 @@ void BucketHider::reset(PixelRect region, SampleTrim trim) {
   prepared_ = false;
   fragments_.clear();
   fragment_aovs_.clear();
-  opaque_records_.clear();
+  records_used_ = 0;
   stats_ = {};
   peak_bytes_ = 0;
 }
@@ -862,7 +862,18 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint64_t sequence) {
                                  0};
         static_assert(sample_layout::color == 0 && sample_layout::opacity == 3 &&
                       sample_layout::depth == 6 && sample_layout::aovs == 8);
-        uint32_t record_slot = kInResolved;  // this micropolygon's in opaque_records_
+        // This micropolygon's record: written now into the next free slot, which is taken
+        // (records_used_) at its first winning sample. Without a branch on whether it is the
+        // first (about as often not as so, and a mispredict each time).
+        uint32_t record_slot = 0;
+        size_t record_end = 0;
+        if (opaque) {
+          if (records_used_ + 8 > opaque_records_.size())
+            opaque_records_.resize(std::max<size_t>(64, 2 * opaque_records_.size()));
+          std::memcpy(opaque_records_.data() + records_used_, record, sizeof record);
+          record_slot = static_cast<uint32_t>(records_used_ / 8);
+          record_end = records_used_ + 8;
+        }
         int ky = sy0;
         int kx = sx0;
         // Lanes of a quarter past sx1 need no mask: their columns' samples all lie beyond
@@ -928,10 +939,7 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint64_t sequence) {
           if (bits == 0) continue;
           if (opaque) {
             // The values go to resolved_ in resolve(), from one record per micropolygon.
-            if (record_slot == kInResolved) {
-              record_slot = static_cast<uint32_t>(opaque_records_.size() / 8);
-              opaque_records_.insert(opaque_records_.end(), record, record + 8);
-            }
+            records_used_ = record_end;
             store_opaque_lanes(bits, qk, sz, depth, depth_sequence_.data(), opaque_winner_.data(),
                                sequence, record_slot);
             continue;
@@ -1094,6 +1102,7 @@ void BucketHider::resolve() {
   {
     const f4 head = {0, 0, 0, 0};
     const f4 tail = {0, 0, FLT_MAX, 0};
+    static constexpr float empty_record[8] = {0, 0, 0, 0, 0, 0, FLT_MAX, 0};
     const int xs = pattern_.xsamples();
     const int ys = pattern_.ysamples();
     const int w = region_.width();
@@ -1104,8 +1113,25 @@ void BucketHider::resolve() {
       const uint8_t* touched_row = touched_.data() + static_cast<size_t>(ky / ys * w);
       for (int px = 0; px < w; ++px, dz += xs, winner += xs) {
         if (touched_row[px] == 0) continue;
-        for (int si = 0; si < xs; ++si) {
-          float* r = out_row + col_out_[static_cast<size_t>(px * xs + si)];
+        // The pixel row's samples lie stride_ floats apart.
+        float* r = out_row + col_out_[static_cast<size_t>(px * xs)];
+        if (aov_floats_ == 0) {
+          // Each sample's 8 floats are copied from where they are (empty, its record, or
+          // already in place) and its depth set, without a branch on which (they alternate
+          // along the edges of what covers the pixel).
+          for (int si = 0; si < xs; ++si, r += 8) {
+            const bool reached = dz[si] < INFINITY;
+            const bool recorded = reached && winner[si] != kInResolved;
+            const float* record = opaque_records_.data() + 8 * size_t{recorded ? winner[si] : 0};
+            const float* from = recorded ? record : reached ? r : empty_record;
+            f8 v;
+            std::memcpy(&v, from, sizeof v);
+            v[sample_layout::depth] = reached ? dz[si] : FLT_MAX;
+            std::memcpy(r, &v, sizeof v);
+          }
+          continue;
+        }
+        for (int si = 0; si < xs; ++si, r += stride_) {
           if (dz[si] < INFINITY) {
             if (winner[si] != kInResolved) {
               std::memcpy(r, opaque_records_.data() + static_cast<size_t>(winner[si]) * 8,
@@ -1116,7 +1142,7 @@ void BucketHider::resolve() {
           }
           store4(r, head);
           store4(r + 4, tail);
-          if (aov_floats_ > 0) std::fill(r + sample_layout::aovs, r + stride_, 0.0f);
+          std::fill(r + sample_layout::aovs, r + stride_, 0.0f);
         }
       }
     }

@@ -216,13 +216,15 @@ class BucketHider {
   // ({c, 1, 1, 1, z} or, for a matte, {0, 0, 0, 0, 0, 0, z}) are known at once, so resolve()
   // composites only the samples with partly transparent fragments. store() writes them there;
   // add_grid's fast path, for a constant-coloured opaque micropolygon, appends its values once
-  // to opaque_records_ (8 floats, depth 0) and gives each sample it wins the record's index in
-  // opaque_winner_ (kInResolved: the values are in resolved_), and resolve() copies them in.
+  // to opaque_records_ (8 floats, depth 0; the first records_used_ floats are in use) and
+  // gives each sample it wins the record's index in opaque_winner_ (kInResolved: the values
+  // are in resolved_), and resolve() copies them in.
   // Both are valid where depth_ is finite. The resolved offset of internal sample (kx, ky) is
   // row_out_[ky] + col_out_[kx] (in floats).
   static constexpr uint32_t kInResolved = UINT32_MAX;
   std::vector<uint32_t> opaque_winner_;
   std::vector<float> opaque_records_;
+  size_t records_used_ = 0;
   std::vector<size_t> row_out_;
   std::vector<size_t> col_out_;
   bool opaque_sets_depth_ = true;  // an opaque fragment reaches zthreshold
