@@ -13,6 +13,15 @@ option(RIBKIT_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(RIBKIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RIBKIT_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(RIBKIT_BENCH "Build the Google Benchmark programs in bench/" ON)
+# render allocates and frees per-grid arrays ~1.6 million times on the big teapot benchmark;
+# jemalloc does that with ~5 % less CPU than glibc's malloc (bench/RESULTS.md). Not with the
+# sanitizers, whose own allocator must serve every call.
+if(RIBKIT_SANITIZE OR RIBKIT_FUZZ)
+  set(ribkit_jemalloc_default OFF)
+else()
+  set(ribkit_jemalloc_default ON)
+endif()
+option(RIBKIT_JEMALLOC "Link render with jemalloc (libjemalloc-dev)" ${ribkit_jemalloc_default})
 
 set(RIBKIT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wimplicit-fallthrough)
 if(RIBKIT_WERROR)
@@ -66,6 +75,9 @@ find_package(ZLIB REQUIRED)
 # OpenImageIO comes through pkg-config.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+if(RIBKIT_JEMALLOC)
+  pkg_check_modules(JEMALLOC REQUIRED IMPORTED_TARGET jemalloc)
+endif()
 find_package(Imath CONFIG REQUIRED)
 find_package(CLI11 CONFIG QUIET)
 find_package(Threads REQUIRED)

@@ -33,4 +33,11 @@ foreach(tool IN ITEMS txmake imgview)
 endforeach()
 if(TARGET render)
   add_dependencies(render ribkit_image)
+  # jemalloc's malloc and free take the place of glibc's for render and every library it
+  # loads (its symbols come first in the global scope). render calls none of its functions by
+  # name, so it is kept on the link line however the toolchain treats unused libraries.
+  if(RIBKIT_JEMALLOC)
+    target_link_libraries(render PRIVATE -Wl,--push-state,--no-as-needed PkgConfig::JEMALLOC
+                                         -Wl,--pop-state)
+  endif()
 endif()

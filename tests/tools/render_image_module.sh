@@ -19,6 +19,16 @@ nm -D --defined-only "$bin/../lib/ribkit_image.so" | awk '{print $3}' >exported
 check "the module exports ribkit_image_backend and ribkit_image_shutdown alone" \
   test "$(sort exported | tr '\n' ' ')" = "ribkit_image_backend ribkit_image_shutdown "
 
+# Built with jemalloc (RIBKIT_JEMALLOC, the default but under the sanitizers), render's
+# allocations and those of the libraries it loads are jemalloc's: its statistics at exit say so.
+if grep -q "libjemalloc" dynamic; then
+  MALLOC_CONF=stats_print:true "$render" -o stats.tif --resolution 64x48 \
+    "$seed/28_minimal_sphere.rib" 2>stats
+  check "render runs with jemalloc's statistics on" test $? -eq 0
+  check "jemalloc served its allocations" \
+    grep -qE "^Allocated: [1-9][0-9]*, active" stats
+fi
+
 # Through the module: a file display, a texture made by MakeTexture and looked up.
 "$render" -o sphere.tif --resolution 64x48 "$seed/28_minimal_sphere.rib" 2>err
 check "the minimal sphere renders through the module" test $? -eq 0
