@@ -299,41 +299,68 @@ void fill_display(DisplayFill& f, const FinishedImage& part, const OutputSetting
   // whether the image holds the code itself or what the file type reads back as it. Alone, a
   // channel's type is its quantizer's; mixed into a float file, integer codes keep the value an
   // integer file would read back as.
-  std::vector<int> source(n);
-  std::vector<uint8_t> as_stored(n);
+  // Per channel, once rather than per pixel: where its value sits in a finished pixel, its
+  // quantizer's terms as Quantizer::code() combines them, and the divisor of
+  // Quantizer::stored() when the image holds what the file type reads back as (0: the code
+  // itself). Alone, a channel's type is its quantizer's; mixed into a float file, integer codes
+  // keep the value an integer file would read back as.
+  struct Term {
+    int source = 0;
+    bool quantized = false;
+    double zero = 0;
+    double scale = 0;  // one − zero, in float as code() computes it
+    double dither = 0;
+    double min = 0;
+    double max = 0;
+    float divisor = 0;
+  };
+  std::vector<Term> terms(n);
   for (size_t c = 0; c < n; ++c) {
     const ChannelSource& ch = f.channels[c];
+    Term& t = terms[c];
     switch (ch.kind) {
       case ChannelSource::Kind::color:
-        source[c] = finished_layout::color + ch.component;
+        t.source = finished_layout::color + ch.component;
         break;
       case ChannelSource::Kind::opacity:
-        source[c] = finished_layout::opacity + ch.component;
+        t.source = finished_layout::opacity + ch.component;
         break;
       case ChannelSource::Kind::alpha:
-        source[c] = finished_layout::alpha;
+        t.source = finished_layout::alpha;
         break;
       case ChannelSource::Kind::depth:
-        source[c] = finished_layout::depth;
+        t.source = finished_layout::depth;
         break;
       case ChannelSource::Kind::aov:
-        source[c] =
-            finished_layout::aovs + f.aov_offset[static_cast<size_t>(ch.aov)] + ch.component;
+        t.source = finished_layout::aovs + f.aov_offset[static_cast<size_t>(ch.aov)] + ch.component;
         break;
     }
     const Quantizer& q = f.quant[c];
-    as_stored[c] = !q.is_float() && (f.mixed || q.pixel_type() != image::PixelType::float32);
+    t.quantized = !q.is_float();
+    t.zero = q.zero;
+    t.scale = q.one - q.zero;
+    t.dither = q.dither;
+    t.min = q.min;
+    t.max = q.max;
+    const bool as_stored = t.quantized && (f.mixed || q.pixel_type() != image::PixelType::float32);
+    if (as_stored && q.pixel_type() == image::PixelType::uint8) t.divisor = 255.0f;
+    if (as_stored && q.pixel_type() == image::PixelType::uint16) t.divisor = 65535.0f;
   }
   image::Image& out = f.out.pixels;
   for (int y = part.window.y0; y < part.window.y1; ++y) {
     float* o = out.pixels.data() + out.index(part.window.x0 - f.window.x0, y - f.window.y0, 0);
     for (int x = part.window.x0; x < part.window.x1; ++x, o += n) {
       const float* p = part.pixel(x, y);
-      const float xi = dither_value(x, y, settings.seed);
+      const double xi = dither_value(x, y, settings.seed);
       for (size_t c = 0; c < n; ++c) {
-        const Quantizer& q = f.quant[c];
-        const float code = q.code(p[source[c]], xi);
-        o[c] = as_stored[c] ? q.stored(code) : code;
+        const Term& t = terms[c];
+        const float v = p[t.source];
+        if (!t.quantized) {
+          o[c] = v;
+          continue;
+        }
+        const float code = quantized_code(t.zero, t.scale, t.dither, t.min, t.max, v, xi);
+        o[c] = t.divisor != 0 ? code / t.divisor : code;
       }
     }
   }

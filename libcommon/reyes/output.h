@@ -35,24 +35,35 @@ struct Quantizer {
   float stored(float code) const;
 };
 
-// Inline: the displays call these once per channel of every pixel.
-inline float Quantizer::code(float v, float xi) const {
-  if (is_float()) return v;
-  const double x = static_cast<double>(zero) + static_cast<double>(v) * (one - zero) +
-                   static_cast<double>(dither) * xi;
-  const double y = x + 0.5;
-  double q;
+// floor(y), exactly; NaN stays NaN. One instruction where SSE4.1 has it; otherwise without the
+// library call (no rounding instruction on baseline x86-64): the integer conversion truncates,
+// exactly, towards zero.
+inline double quantize_floor(double y) {
+#if defined(__SSE4_1__)
+  return std::floor(y);
+#else
   if (y > -9e15 && y < 9e15) {
-    // floor() without the library call (no rounding instruction on baseline x86-64): the
-    // integer conversion truncates, exactly, towards zero.
-    q = static_cast<double>(static_cast<int64_t>(y));
-    if (q > y) q -= 1;
-  } else {
-    q = std::floor(y);  // huge or NaN (which fails both tests above)
+    const double q = static_cast<double>(static_cast<int64_t>(y));
+    return q > y ? q - 1 : q;
   }
+  return std::floor(y);  // huge or NaN (which fails both tests above)
+#endif
+}
+
+// Quantizer::code() of a non-float quantizer with its terms in double: zero, scale (one − zero,
+// subtracted in float), dither, min and max; xi the pixel's dither value.
+inline float quantized_code(double zero, double scale, double dither, double min, double max,
+                            float v, double xi) {
+  double q = quantize_floor(zero + static_cast<double>(v) * scale + dither * xi + 0.5);
   if (!(q >= min)) q = min;  // NaN goes to min
   if (q > max) q = max;
   return static_cast<float>(q);
+}
+
+// Inline: the displays call these once per channel of every pixel.
+inline float Quantizer::code(float v, float xi) const {
+  if (is_float()) return v;
+  return quantized_code(zero, one - zero, dither, min, max, v, xi);
 }
 
 inline image::PixelType Quantizer::pixel_type() const {
