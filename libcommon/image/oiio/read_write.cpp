@@ -2,6 +2,7 @@
 #include "image/image.h"
 
 #include <OpenImageIO/imageio.h>
+#include <OpenImageIO/thread.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -102,6 +103,10 @@ void write(const std::string& path, const Image& img, const WriteOptions& option
   if (out->spec().format == OIIO::TypeDesc::UINT8 && std::strcmp(out->format_name(), "tiff") == 0) {
     // TIFF stores associated alpha as it is, so the bytes are all OpenImageIO would make. A
     // band of rows at a time: the 8-bit copy stays small beside the float image.
+    // OpenImageIO compresses a band's strips in parallel only when its default pool has more
+    // than one thread besides the caller, and it sizes that pool to the cores minus one: on 2
+    // cores the compression would run alone, at the end of the render.
+    if (OIIO::thread_pool* pool = OIIO::default_thread_pool(); pool->size() < 2) pool->resize(2);
     const size_t row = static_cast<size_t>(img.width) * static_cast<size_t>(img.channels);
     constexpr int kBand = 64;
     std::vector<uint8_t> bytes(row * static_cast<size_t>(std::min(kBand, img.height)));
