@@ -296,22 +296,11 @@ std::optional<DisplayFill> start_display(const PixelRect& window, const DisplayS
 void fill_display(DisplayFill& f, const FinishedImage& part, const OutputSettings& settings) {
   const size_t n = f.channels.size();
   // Per channel, once rather than per pixel: where its value sits in a finished pixel, and
-  // whether the image holds the code itself or what the file type reads back as it. Alone, a
-  // channel's type is its quantizer's; mixed into a float file, integer codes keep the value an
-  // integer file would read back as.
-  // Per channel, once rather than per pixel: where its value sits in a finished pixel, its
-  // quantizer's terms as Quantizer::code() combines them, and the divisor of
-  // Quantizer::stored() when the image holds what the file type reads back as (0: the code
+  // stored()'s divisor when the image holds what the file type reads back as (0: the code
   // itself). Alone, a channel's type is its quantizer's; mixed into a float file, integer codes
   // keep the value an integer file would read back as.
   struct Term {
     int source = 0;
-    bool quantized = false;
-    double zero = 0;
-    double scale = 0;  // one − zero, in float as code() computes it
-    double dither = 0;
-    double min = 0;
-    double max = 0;
     float divisor = 0;
   };
   std::vector<Term> terms(n);
@@ -336,30 +325,19 @@ void fill_display(DisplayFill& f, const FinishedImage& part, const OutputSetting
         break;
     }
     const Quantizer& q = f.quant[c];
-    t.quantized = !q.is_float();
-    t.zero = q.zero;
-    t.scale = q.one - q.zero;
-    t.dither = q.dither;
-    t.min = q.min;
-    t.max = q.max;
-    const bool as_stored = t.quantized && (f.mixed || q.pixel_type() != image::PixelType::float32);
-    if (as_stored && q.pixel_type() == image::PixelType::uint8) t.divisor = 255.0f;
-    if (as_stored && q.pixel_type() == image::PixelType::uint16) t.divisor = 65535.0f;
+    const bool as_stored =
+        !q.is_float() && (f.mixed || q.pixel_type() != image::PixelType::float32);
+    if (as_stored) t.divisor = q.stored_divisor();
   }
   image::Image& out = f.out.pixels;
   for (int y = part.window.y0; y < part.window.y1; ++y) {
     float* o = out.pixels.data() + out.index(part.window.x0 - f.window.x0, y - f.window.y0, 0);
     for (int x = part.window.x0; x < part.window.x1; ++x, o += n) {
       const float* p = part.pixel(x, y);
-      const double xi = dither_value(x, y, settings.seed);
+      const float xi = dither_value(x, y, settings.seed);
       for (size_t c = 0; c < n; ++c) {
         const Term& t = terms[c];
-        const float v = p[t.source];
-        if (!t.quantized) {
-          o[c] = v;
-          continue;
-        }
-        const float code = quantized_code(t.zero, t.scale, t.dither, t.min, t.max, v, xi);
+        const float code = f.quant[c].code(p[t.source], xi);
         o[c] = t.divisor != 0 ? code / t.divisor : code;
       }
     }

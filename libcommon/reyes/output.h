@@ -33,6 +33,8 @@ struct Quantizer {
   // What image::write must receive so that the file holds `code` exactly: code / 255 for uint8,
   // code / 65535 for uint16, otherwise the value itself.
   float stored(float code) const;
+  // stored()'s divisor: 255, 65535, or 0 when it returns the code itself.
+  float stored_divisor() const;
 };
 
 // floor(y), exactly; NaN stays NaN. One instruction where SSE4.1 has it; otherwise without the
@@ -50,20 +52,15 @@ inline double quantize_floor(double y) {
 #endif
 }
 
-// Quantizer::code() of a non-float quantizer with its terms in double: zero, scale (one − zero,
-// subtracted in float), dither, min and max; xi the pixel's dither value.
-inline float quantized_code(double zero, double scale, double dither, double min, double max,
-                            float v, double xi) {
-  double q = quantize_floor(zero + static_cast<double>(v) * scale + dither * xi + 0.5);
-  if (!(q >= min)) q = min;  // NaN goes to min
-  if (q > max) q = max;
-  return static_cast<float>(q);
-}
-
 // Inline: the displays call these once per channel of every pixel.
 inline float Quantizer::code(float v, float xi) const {
   if (is_float()) return v;
-  return quantized_code(zero, one - zero, dither, min, max, v, xi);
+  const double x = static_cast<double>(zero) + static_cast<double>(v) * (one - zero) +
+                   static_cast<double>(dither) * xi;
+  double q = quantize_floor(x + 0.5);
+  if (!(q >= min)) q = min;  // NaN goes to min
+  if (q > max) q = max;
+  return static_cast<float>(q);
 }
 
 inline image::PixelType Quantizer::pixel_type() const {
@@ -73,15 +70,20 @@ inline image::PixelType Quantizer::pixel_type() const {
   return image::PixelType::float32;
 }
 
-inline float Quantizer::stored(float code) const {
+inline float Quantizer::stored_divisor() const {
   switch (pixel_type()) {
     case image::PixelType::uint8:
-      return code / 255.0f;
+      return 255.0f;
     case image::PixelType::uint16:
-      return code / 65535.0f;
+      return 65535.0f;
     default:
-      return code;
+      return 0.0f;
   }
+}
+
+inline float Quantizer::stored(float code) const {
+  const float divisor = stored_divisor();
+  return divisor != 0 ? code / divisor : code;
 }
 
 // RenderMan's defaults: colour "rgba" 255 0 255 0.5; depth "z" 0 0 0 0 (float).
