@@ -1131,15 +1131,10 @@ void BucketHider::resolve() {
           }
           continue;
         }
+        // With AOVs, add_grid's fast path records nothing (its opaque fragments all went
+        // through store()): only the samples no opaque fragment reached are written.
         for (int si = 0; si < xs; ++si, r += stride_) {
-          if (dz[si] < INFINITY) {
-            if (winner[si] != kInResolved) {
-              std::memcpy(r, opaque_records_.data() + static_cast<size_t>(winner[si]) * 8,
-                          8 * sizeof(float));
-              r[sample_layout::depth] = dz[si];
-            }
-            continue;
-          }
+          if (dz[si] < INFINITY) continue;
           store4(r, head);
           store4(r + 4, tail);
           std::fill(r + sample_layout::aovs, r + stride_, 0.0f);
