@@ -851,15 +851,6 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint64_t sequence) {
         const fv fmaxy = splat_v(maxy);
         // Opaque and constant: every visible sample gets the same record but for its depth.
         const bool opaque = !Smooth && !Aovs && oc[0] >= 1 && oc[1] >= 1 && oc[2] >= 1;
-        const float alpha = grid.matte ? 0.0f : 1.0f;
-        const float record[8] = {grid.matte ? 0.0f : cc[0],
-                                 grid.matte ? 0.0f : cc[1],
-                                 grid.matte ? 0.0f : cc[2],
-                                 alpha,
-                                 alpha,
-                                 alpha,
-                                 0,
-                                 0};
         static_assert(sample_layout::color == 0 && sample_layout::opacity == 3 &&
                       sample_layout::depth == 6 && sample_layout::aovs == 8);
         // This micropolygon's record: written now into the next free slot, which is taken
@@ -870,7 +861,14 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint64_t sequence) {
         if (opaque) {
           if (records_used_ + 8 > opaque_records_.size())
             opaque_records_.resize(std::max<size_t>(64, 2 * opaque_records_.size()));
-          std::memcpy(opaque_records_.data() + records_used_, record, sizeof record);
+          // Made here, after the call, and stored as vectors: made before it (as a float
+          // array, or a vector kept across the call) they went through the stack in scalar or
+          // 8-byte stores, and the 16-byte loads of the copy waited on a failed store
+          // forwarding.
+          const f4 head = grid.matte ? f4{0, 0, 0, 0} : f4{cc[0], cc[1], cc[2], 1};
+          const f4 tail = grid.matte ? f4{0, 0, 0, 0} : f4{1, 1, 0, 0};
+          store4(opaque_records_.data() + records_used_, head);
+          store4(opaque_records_.data() + records_used_ + 4, tail);
           record_slot = static_cast<uint32_t>(records_used_ / 8);
           record_end = records_used_ + 8;
         }
@@ -912,7 +910,7 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint64_t sequence) {
             }
             m &= quarter_lanes(qn);
           }
-          if (mask_bits_v(m) == 0) continue;
+          // No test for an empty mask yet: the edges cost less than that branch's mispredicts.
           const fv d = diag.at(x, y);
           const iv side = diag.inside(d);  // t1's side
           const fv v01 = e01.at(x, y);
