@@ -258,24 +258,19 @@ struct EdgeV {
   iv inside(fv e) const { return e > threshold; }
 };
 
-// For each lane whose bit is set in `bits`, its sample's (quarter q: qk[q] + lane % 4) depth,
-// sequence and record slot: what the per-lane stores would write, as masked stores where AVX2
-// has them.
+// For each lane whose bit is set in `bits`, its sample's (quarter q: qk[q] + lane % 4) depth
+// and record slot: what the per-lane stores would write, as masked stores where AVX2 has them.
 inline void store_opaque_lanes(unsigned bits, const size_t (&qk)[quarters], fv z, float* depth,
-                               uint64_t* sequences, uint32_t* slots, uint64_t sequence,
-                               uint32_t slot) {
+                               uint32_t* slots, uint32_t slot) {
 #if defined(__AVX2__)
   const __m256i zs = reinterpret_cast<__m256i>(z);
   const __m128i z_lo = _mm256_castsi256_si128(zs);
   const __m128i z_hi = _mm256_extracti128_si256(zs, 1);
-  const __m256i seq = _mm256_set1_epi64x(static_cast<long long>(sequence));
   const __m128i slot4 = _mm_set1_epi32(static_cast<int>(slot));
   for (int q = 0; q < quarters; ++q) {
     const __m128i mask = reinterpret_cast<__m128i>(lanes_of[(bits >> (4 * q)) & 15]);
     _mm_maskstore_epi32(reinterpret_cast<int*>(depth + qk[q]), mask, q == 0 ? z_lo : z_hi);
     _mm_maskstore_epi32(reinterpret_cast<int*>(slots + qk[q]), mask, slot4);
-    _mm256_maskstore_epi64(reinterpret_cast<long long*>(sequences + qk[q]),
-                           _mm256_cvtepi32_epi64(mask), seq);
   }
 #else
   float zl[vector_lanes];
@@ -285,7 +280,6 @@ inline void store_opaque_lanes(unsigned bits, const size_t (&qk)[quarters], fv z
     bits &= bits - 1;
     const size_t k = qk[l / 4] + static_cast<size_t>(l % 4);
     depth[k] = zl[l];
-    sequences[k] = sequence;
     slots[k] = slot;
   } while (bits != 0);
 #endif
@@ -641,13 +635,12 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint64_t sequence) {
   uint64_t hits = 0;
   // Of the lanes in `level` (level with their sample's opaque fragment), those whose fragment
   // has a higher sequence than this grid's, which therefore takes the sample.
-  const uint64_t* depth_sequence = depth_sequence_.data();
-  auto lower_sequence_lanes = [depth_sequence, sequence](unsigned level, const size_t* qk) {
+  auto lower_sequence_lanes = [this, sequence](unsigned level, const size_t* qk) {
     unsigned bits = 0;
     do {
       const int l = std::countr_zero(level);
       level &= level - 1;
-      if (sequence < depth_sequence[qk[l / 4] + static_cast<size_t>(l % 4)]) bits |= 1u << l;
+      if (sequence < opaque_sequence(qk[l / 4] + static_cast<size_t>(l % 4))) bits |= 1u << l;
     } while (level != 0);
     return bits;
   };
@@ -859,8 +852,10 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint64_t sequence) {
         uint32_t record_slot = 0;
         size_t record_end = 0;
         if (opaque) {
-          if (records_used_ + 8 > opaque_records_.size())
+          if (records_used_ + 8 > opaque_records_.size()) {
             opaque_records_.resize(std::max<size_t>(64, 2 * opaque_records_.size()));
+            record_sequence_.resize(opaque_records_.size() / 8);
+          }
           // Made here, after the call, and stored as vectors: made before it (as a float
           // array, or a vector kept across the call) they went through the stack in scalar or
           // 8-byte stores, and the 16-byte loads of the copy waited on a failed store
@@ -870,6 +865,7 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint64_t sequence) {
           store4(opaque_records_.data() + records_used_, head);
           store4(opaque_records_.data() + records_used_ + 4, tail);
           record_slot = static_cast<uint32_t>(records_used_ / 8);
+          record_sequence_[record_slot] = sequence;
           record_end = records_used_ + 8;
         }
         int ky = sy0;
@@ -938,8 +934,7 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint64_t sequence) {
           if (opaque) {
             // The values go to resolved_ in resolve(), from one record per micropolygon.
             records_used_ = record_end;
-            store_opaque_lanes(bits, qk, sz, depth, depth_sequence_.data(), opaque_winner_.data(),
-                               sequence, record_slot);
+            store_opaque_lanes(bits, qk, sz, depth, opaque_winner_.data(), record_slot);
             continue;
           }
           float zl[vector_lanes];
@@ -991,7 +986,7 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint64_t sequence) {
           if (!(sz >= near_clip && sz <= far_clip)) continue;
           ++hits;
           if (!(sz < depth[sample]) &&
-              !(sz == depth[sample] && sequence < depth_sequence_[sample])) {
+              !(sz == depth[sample] && sequence < opaque_sequence(sample))) {
             continue;
           }
           shade_sample(sample, row_out[ky] + col_out[kx], sz, w0, w1, first);
@@ -1081,6 +1076,7 @@ void BucketHider::resolve() {
   peak_bytes_ = (depth_.capacity() + sample_x_.capacity() + sample_y_.capacity() +
                  fragment_aovs_.capacity() + resolved_.capacity() + opaque_records_.capacity()) *
                     sizeof(float) +
+                (depth_sequence_.capacity() + record_sequence_.capacity()) * sizeof(uint64_t) +
                 opaque_winner_.capacity() * sizeof(uint32_t) +
                 (row_out_.capacity() + col_out_.capacity()) * sizeof(size_t) +
                 fragments_.capacity() * sizeof(Fragment) + pixel_pattern_.capacity() * sizeof(int) +

@@ -209,7 +209,8 @@ class BucketHider {
   std::vector<float> pattern_row_lo_;
   std::vector<float> pattern_row_hi_;
   // The depth of each sample's nearest opaque fragment (+inf: none), and that fragment's
-  // sequence (valid where the depth is finite).
+  // sequence where store() wrote it (valid where the depth is finite and opaque_winner_ is
+  // kInResolved; see opaque_sequence()).
   std::vector<float> depth_;
   std::vector<uint64_t> depth_sequence_;
   // resolved_ doubles as the opaque storage: an opaque fragment's final resolved values
@@ -218,13 +219,20 @@ class BucketHider {
   // add_grid's fast path, for a constant-coloured opaque micropolygon, appends its values once
   // to opaque_records_ (8 floats, depth 0; the first records_used_ floats are in use) and
   // gives each sample it wins the record's index in opaque_winner_ (kInResolved: the values
-  // are in resolved_), and resolve() copies them in.
+  // are in resolved_), and resolve() copies them in. record_sequence_[i] is record i's
+  // sequence: the fast path writes it once per micropolygon, not once per sample it wins.
   // Both are valid where depth_ is finite. The resolved offset of internal sample (kx, ky) is
   // row_out_[ky] + col_out_[kx] (in floats).
   static constexpr uint32_t kInResolved = UINT32_MAX;
   std::vector<uint32_t> opaque_winner_;
   std::vector<float> opaque_records_;
+  std::vector<uint64_t> record_sequence_;
   size_t records_used_ = 0;
+  // The sequence of internal sample k's nearest opaque fragment (depth_[k] finite).
+  uint64_t opaque_sequence(size_t k) const {
+    const uint32_t w = opaque_winner_[k];
+    return w == kInResolved ? depth_sequence_[k] : record_sequence_[w];
+  }
   std::vector<size_t> row_out_;
   std::vector<size_t> col_out_;
   bool opaque_sets_depth_ = true;  // an opaque fragment reaches zthreshold
