@@ -160,6 +160,17 @@ inline void store4(float* p, f4 v) {
 inline f4 splat(float x) {
   return f4{x, x, x, x};
 }
+// Writes at r what resolve() makes of an opaque fragment alone (sample_layout: colour,
+// opacity, depth, padding): {c, 1, 1, 1, z, 0}, or for a matte, which cuts a hole,
+// {0, 0, 0, 0, 0, 0, z, 0}. Two vector stores: built in a float array, the record went through
+// the stack in scalar stores and the copy's loads waited on a failed store forwarding.
+inline void store_opaque_record(float* r, const float* c, bool matte, float z) {
+  static_assert(sample_layout::color == 0 && sample_layout::opacity == 3 &&
+                sample_layout::depth == 6 && sample_layout::aovs == 8);
+  const float a = matte ? 0.0f : 1.0f;
+  store4(r, matte ? f4{0, 0, 0, 0} : f4{c[0], c[1], c[2], 1});
+  store4(r + 4, f4{a, a, z, 0});
+}
 // Bit l set when lane l of m is set.
 [[maybe_unused]] inline unsigned mask_bits(i4 m) {
 #if defined(__SSE2__)
@@ -479,15 +490,8 @@ template <bool Aovs>
     depth_[sample] = z;
     depth_sequence_[sample] = sequence;
     opaque_winner_[sample] = kInResolved;
-    // What resolve() would make of it alone (a matte cuts a hole: nothing but depth).
     float* r = resolved_.data() + out;
-    const float a = matte ? 0.0f : 1.0f;
-    const f4 head = matte ? f4{0, 0, 0, 0} : f4{c[0], c[1], c[2], 1};
-    const f4 tail = {a, a, z, 0};
-    static_assert(sample_layout::color == 0 && sample_layout::opacity == 3 &&
-                  sample_layout::depth == 6 && sample_layout::aovs == 8);
-    std::memcpy(r, &head, sizeof head);
-    std::memcpy(r + 4, &tail, sizeof tail);
+    store_opaque_record(r, c, matte, z);
     if constexpr (Aovs) {
       for (int q = 0; q < aov_floats_; ++q) r[sample_layout::aovs + q] = matte ? 0.0f : aov[q];
     }
@@ -844,8 +848,6 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint64_t sequence) {
         const fv fmaxy = splat_v(maxy);
         // Opaque and constant: every visible sample gets the same record but for its depth.
         const bool opaque = !Smooth && !Aovs && oc[0] >= 1 && oc[1] >= 1 && oc[2] >= 1;
-        static_assert(sample_layout::color == 0 && sample_layout::opacity == 3 &&
-                      sample_layout::depth == 6 && sample_layout::aovs == 8);
         // This micropolygon's record: written now into the next free slot, which is taken
         // (records_used_) at its first winning sample. Without a branch on whether it is the
         // first (about as often not as so, and a mispredict each time).
@@ -856,14 +858,8 @@ void BucketHider::add_grid(const ShadedGrid& grid, uint64_t sequence) {
             opaque_records_.resize(std::max<size_t>(64, 2 * opaque_records_.size()));
             record_sequence_.resize(opaque_records_.size() / 8);
           }
-          // Made here, after the call, and stored as vectors: made before it (as a float
-          // array, or a vector kept across the call) they went through the stack in scalar or
-          // 8-byte stores, and the 16-byte loads of the copy waited on a failed store
-          // forwarding.
-          const f4 head = grid.matte ? f4{0, 0, 0, 0} : f4{cc[0], cc[1], cc[2], 1};
-          const f4 tail = grid.matte ? f4{0, 0, 0, 0} : f4{1, 1, 0, 0};
-          store4(opaque_records_.data() + records_used_, head);
-          store4(opaque_records_.data() + records_used_ + 4, tail);
+          // Made after the call: a record kept across it went through the stack too.
+          store_opaque_record(opaque_records_.data() + records_used_, cc, grid.matte, 0);
           record_slot = static_cast<uint32_t>(records_used_ / 8);
           record_sequence_[record_slot] = sequence;
           record_end = records_used_ + 8;

@@ -148,6 +148,11 @@ class BucketHider {
     return static_cast<size_t>(y - region_.y0) * static_cast<size_t>(region_.width()) +
            static_cast<size_t>(x - region_.x0);
   }
+  // The sequence of internal sample k's nearest opaque fragment (depth_[k] finite).
+  uint64_t opaque_sequence(size_t k) const {
+    const uint32_t w = opaque_winner_[k];
+    return w == kInResolved ? depth_sequence_[k] : record_sequence_[w];
+  }
   // Lays out the sample storage of region_ (the work reset() defers to the first add()).
   void prepare();
   // Sets touched_ from depth_ and the fragments (after the fragments are sorted).
@@ -228,11 +233,6 @@ class BucketHider {
   std::vector<float> opaque_records_;
   std::vector<uint64_t> record_sequence_;
   size_t records_used_ = 0;
-  // The sequence of internal sample k's nearest opaque fragment (depth_[k] finite).
-  uint64_t opaque_sequence(size_t k) const {
-    const uint32_t w = opaque_winner_[k];
-    return w == kInResolved ? depth_sequence_[k] : record_sequence_[w];
-  }
   std::vector<size_t> row_out_;
   std::vector<size_t> col_out_;
   bool opaque_sets_depth_ = true;  // an opaque fragment reaches zthreshold
